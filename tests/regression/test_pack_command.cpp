@@ -38,7 +38,7 @@ TEST(PackCommand, LsPackingWrittenThenRunFromFile) {
   EXPECT_NEAR(p.packing_fraction(), 0.58, 0.002);  // the generator's target tolerance (issue 8)
 
   ASSERT_EQ(run(std::string(COBEAM_BINARY) + " run " + example + " --quiet --out " + (dir / "run").string() +
-                    " --set packing.source=file --set packing.file=" + file.string() + " --set bonding.gap_tolerance=0.05",
+                    " --set packing.source=file --set packing.file=" + file.string(),
                 out),
             0)
       << out;

@@ -1,6 +1,8 @@
 #include "cobeam/packing/packing_source.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -17,9 +19,16 @@ Packing make_packing(const PackingSettings& s, LsResult* report) {
       ls.box = s.box;
       ls.seed = s.seed;
       if (!ls.progress)
-        ls.progress = [](const LsProgress& pr) {
-          log::info("packing: fraction {:.4f}, {:.3g} events ({:.3g} events/s), reduced pressure {:.3g}, {:.0f} s",
-                    pr.fraction, static_cast<double>(pr.events), pr.events_per_second, pr.reduced_pressure, pr.seconds);
+        ls.progress = [target = ls.target_fraction, last = LsProgress{}](const LsProgress& pr) mutable {
+          // ETA from the fraction's growth over the last report interval: the rate only falls as the
+          // pressure rises, so this is a lower bound, and it says so.
+          const double rate = pr.seconds > last.seconds ? (pr.fraction - last.fraction) / (pr.seconds - last.seconds) : 0;
+          const std::string eta =
+              rate > 0 ? fmt::format(", ETA >= {:.0f} s", std::max(0.0, target - pr.fraction) / rate) : std::string();
+          log::info("packing: fraction {:.4f} of {:.4f}, {:.3g} events ({:.3g} events/s), reduced pressure {:.3g}, {:.0f} s{}",
+                    pr.fraction, target, static_cast<double>(pr.events), pr.events_per_second, pr.reduced_pressure,
+                    pr.seconds, eta);
+          last = pr;
         };
       LsResult r = generate_ls_packing(ls);
       log::info("packing: Lubachevsky-Stillinger stopped ({}): fraction {:.4f}, {} events in {:.1f} s", r.stop_reason,
