@@ -51,16 +51,26 @@ int run_command(const RunArgs& a) {
   cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, a.overrides);
   rc.settings.max_steps = a.max_steps;
   nlohmann::json calibration;
-  if (rc.settings.auto_calibration.enabled)
-    rc.settings.material = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
+  if (rc.settings.auto_calibration.enabled())
+    rc.settings.materials = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
   const auto out = cobeam::run_simulation(rc.settings, a.out, rc.config.resolved(), calibration);
   const auto& s = out.summary;
   fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} steps of {:.4g} s in {:.2f} s\n",
              s["version"].get<std::string>(), s["counts"]["particles"].get<std::size_t>(),
              s["counts"]["bonds"].get<std::size_t>(), s["coordination"].get<double>(), s["steps"].get<long long>(),
              s["dt"].get<double>(), s["wall_seconds"].get<double>());
-  fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g})\n", s["cte"]["x"].get<double>(),
-             s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), rc.settings.material.cte);
+  const auto& matrix = rc.settings.materials.front();
+  fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g}{})\n", s["cte"]["x"].get<double>(),
+             s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), matrix.cte,
+             rc.settings.materials.size() > 1 ? " of the matrix, " + matrix.name : std::string());
+  if (s.contains("cte_axial"))
+    fmt::print("composite CTE / matrix CTE: axial {:.4f}, transverse {:.4f}\n", s["cte_axial_relative"].get<double>(),
+               s["cte_transverse_relative"].get<double>());
+  if (s.contains("probes"))
+    for (const auto& [name, p] : s["probes"].items())
+      fmt::print("probe {}: tr(sigma) = {:.4g} MPa, tr(sigma)/3 = {:.4g} MPa ({} particles within {:.3g} m, std of tr {:.3g} MPa)\n",
+                 name, p["trace"].get<double>() * 1e-6, p["mean_stress"].get<double>() * 1e-6,
+                 p["particles"].get<std::size_t>(), p["radius"].get<double>(), p["trace_std"].get<double>() * 1e-6);
   fmt::print("results in {}/ (summary.json, series.csv, particles.pvd)\n", a.out);
   return 0;
 }

@@ -57,14 +57,14 @@ TEST(AutoCalibration, CalibratesThenReusesThenRecalibratesForAnotherPacking) {
   EXPECT_EQ(a["calibration"]["source"], "computed");
   ASSERT_TRUE(fs::exists(dir / "cal" / "calibration.json"));
   // The run used the calibrated values, and they meet the targets in the check tensile tests.
-  EXPECT_EQ(a["material"]["radius_ratio"], a["calibration"]["micro"]["radius_ratio"]);
-  EXPECT_NEAR(a["calibration"]["check"]["youngs_modulus"].get<double>(), 60e9, 0.01 * 60e9);
-  EXPECT_NEAR(a["calibration"]["check"]["poisson_ratio"].get<double>(), 0.2, 0.005);
+  EXPECT_EQ(a["materials"]["glass"]["radius_ratio"], a["calibration"]["materials"]["glass"]["micro"]["radius_ratio"]);
+  EXPECT_NEAR(a["calibration"]["materials"]["glass"]["check"]["youngs_modulus"].get<double>(), 60e9, 0.01 * 60e9);
+  EXPECT_NEAR(a["calibration"]["materials"]["glass"]["check"]["poisson_ratio"].get<double>(), 0.2, 0.005);
 
   ASSERT_EQ(run(base + (dir / "b").string(), out), 0) << out;
   const nlohmann::json b = summary(dir / "b");
   EXPECT_EQ(b["calibration"]["source"], "reused");
-  EXPECT_EQ(b["material"]["youngs_modulus_micro"], a["material"]["youngs_modulus_micro"]);
+  EXPECT_EQ(b["materials"]["glass"]["youngs_modulus_micro"], a["materials"]["glass"]["youngs_modulus_micro"]);
 
   ASSERT_EQ(run(base + (dir / "c").string() + " --set packing.seed=2", out), 0) << out;
   const nlohmann::json c = summary(dir / "c");

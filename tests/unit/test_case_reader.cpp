@@ -54,8 +54,8 @@ TEST(CaseReader, ValidCaseTranslates) {
   const RunSettings& s = rc.settings;
   EXPECT_EQ(s.packing.source, PackingSource::jittered);
   EXPECT_EQ(s.packing.sites_per_edge, 8);
-  EXPECT_DOUBLE_EQ(s.material.youngs_modulus_micro, 220e9);
-  EXPECT_DOUBLE_EQ(s.material.poisson_ratio_micro, 0.3);  // default
+  EXPECT_DOUBLE_EQ(s.materials.front().youngs_modulus_micro, 220e9);
+  EXPECT_DOUBLE_EQ(s.materials.front().poisson_ratio_micro, 0.3);  // default
   EXPECT_FALSE(s.dt.has_value());                         // "auto"
   EXPECT_DOUBLE_EQ(s.duration, 1e-4);
   EXPECT_DOUBLE_EQ(s.temperature_change.value(2.5e-5), 5.0);

@@ -81,7 +81,32 @@ Schema make_schema() {
             .range_open(-1.0, 0.5));
   s.add(real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)")
             .required());
-  s.add(string("phases.default", "Material of every particle (name of a [materials.NAME] table)").required());
+  s.add(string("phases.default", "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)").required());
+  s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix"},
+               "Bonds between two phases: E_mu harmonic mean (series half-beams) or arithmetic mean, with r_mu and "
+               "nu_mu averaged; or all three from the matrix (METHOD.md section 3)")
+            .default_value("harmonic"));
+  s.add(choice("phases.mixing.cte", {"series", "arithmetic", "matrix"},
+               "Bonds between two phases: alpha = (R_i alpha_i + R_j alpha_j)/(R_i + R_j) (series), the arithmetic "
+               "mean, or the matrix's")
+            .default_value("series"));
+  s.add(table("phases.inclusions", "Inclusions, one [[phases.inclusions]] table each; a particle whose centre is "
+                                   "inside belongs to its material; inclusions must not overlap"));
+  s.add(string("phases.inclusions.[].material", "Material of the inclusion (name of a [materials.NAME] table)").required());
+  s.add(string("phases.inclusions.[].name", "Name used in messages and outputs (default: inclusion_INDEX)").optional());
+  s.add(choice("phases.inclusions.[].shape", {"cylinder", "sphere", "box"},
+               "cylinder: infinite, through centre along axis; sphere: centre and radius; box: box = [lo, hi]")
+            .required());
+  s.add(real_array("phases.inclusions.[].centre", "m", "Cylinder: a point on the axis; sphere: the centre").optional().length(3));
+  s.add(real_array("phases.inclusions.[].axis", "", "Cylinder: axis direction (normalised by the reader)").optional().length(3));
+  s.add(real("phases.inclusions.[].radius", "m", "Cylinder and sphere: radius").optional().positive());
+  s.add(real_array("phases.inclusions.[].box", "m", "Box: xmin ymin zmin xmax ymax zmax").optional().length(6));
+  // [probes.NAME]
+  s.add(real_array("probes.*.position", "m", "Probe point: the Zhou stress averaged over a sphere around it").required().length(3));
+  s.add(real("probes.*.radius", "mean diameters",
+             "Averaging radius r_p (summary.json also reports 2 and 5 mean diameters)")
+            .default_value(3.0)
+            .positive());
   // [dynamics]
   s.add(real_or_auto("dynamics.dt", "s", "Time step; \"auto\" = safety_factor x critical estimate")
             .default_value("auto")
@@ -154,6 +179,14 @@ Schema make_schema() {
             .default_value(0)
             .min(0));
   s.add(boolean("output.progress", "Progress lines on the terminal for long runs").default_value(true));
+  s.add(choice("output.slice.normal", {"none", "x", "y", "z"},
+               "Cutting-plane slab written as slices/slice_FRAME.csv with each VTU frame (tools/plot_slice.py)")
+            .default_value("none"));
+  s.add(real_or_auto("output.slice.position", "m", "Slab plane coordinate along its normal; \"auto\" = box centre")
+            .default_value("auto"));
+  s.add(real_or_auto("output.slice.thickness", "m", "Slab thickness; \"auto\" = one mean diameter")
+            .default_value("auto")
+            .positive());
   return s;
 }
 
@@ -283,9 +316,90 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
                    fmt::format("{}{} is required to run (give it, or find it with `cobeam calibrate` from "
                                "{}youngs_modulus and {}poisson_ratio)", m, key, m, m));
   }
+  if (c.has(m + "youngs_modulus")) mat.youngs_modulus = c.real(m + "youngs_modulus");
+  if (c.has(m + "poisson_ratio")) mat.poisson_ratio = c.real(m + "poisson_ratio");
   if (c.has(m + "youngs_modulus_micro")) mat.youngs_modulus_micro = c.real(m + "youngs_modulus_micro");
   if (c.has(m + "radius_ratio")) mat.radius_ratio = c.real(m + "radius_ratio");
   return mat;
+}
+
+Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
+  Shape shape;
+  const std::string& kind = c.string(k + "shape");
+  shape.kind = kind == "cylinder" ? ShapeKind::cylinder : kind == "sphere" ? ShapeKind::sphere : ShapeKind::box;
+  const bool round = shape.kind != ShapeKind::box;
+  // Each key is needed by some shapes and refused by the others, so that a typo'd shape is caught.
+  const auto need = [&](const char* key, bool needed, const char* what) {
+    if (needed && !c.has(k + key))
+      problems.add(c.where(k.substr(0, k.size() - 1)), k + key, fmt::format("a {} inclusion needs {}{} ({})", kind, k, key, what));
+    if (!needed && c.has(k + key))
+      problems.add(c.where(k + key), k + key, fmt::format("{}{} is not used by a {} inclusion", k, key, kind));
+    return needed && c.has(k + key);
+  };
+  if (need("centre", round, "m")) {
+    const auto x = c.reals(k + "centre");
+    shape.centre = Vec3(x[0], x[1], x[2]);
+  }
+  if (need("radius", round, "m")) shape.radius = c.real(k + "radius");
+  if (need("axis", shape.kind == ShapeKind::cylinder, "direction")) {
+    const auto a = c.reals(k + "axis");
+    const Vec3 axis(a[0], a[1], a[2]);
+    if (axis.norm() == 0)
+      problems.add(c.where(k + "axis"), k + "axis", "the axis must not be the zero vector");
+    else
+      shape.axis = axis.normalized();
+  }
+  if (need("box", shape.kind == ShapeKind::box, "xmin ymin zmin xmax ymax zmax")) {
+    const auto b = c.reals(k + "box");
+    shape.box.lo = Vec3(b[0], b[1], b[2]);
+    shape.box.hi = Vec3(b[3], b[4], b[5]);
+    if (!(shape.box.hi.array() > shape.box.lo.array()).all())
+      problems.add(c.where(k + "box"), k + "box", "each max must exceed its min (xmin ymin zmin xmax ymax zmax)");
+  }
+  return shape;
+}
+
+// The materials in phase order (the default first, then each inclusion's, once each), the
+// inclusions, the mixing rules and the materials to calibrate.
+void read_phases(const Config& c, RunSettings& s, Problems& problems) {
+  const auto names = c.names("materials");
+  const auto exists = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  std::vector<std::string> phase_names;
+  if (!default_material_exists(c, problems)) return;
+  phase_names.push_back(c.string("phases.default"));
+  for (std::size_t k = 0; k < c.count("phases.inclusions"); ++k) {
+    const std::string key = fmt::format("phases.inclusions.{}.", k);
+    Inclusion inc;
+    inc.name = c.has(key + "name") ? c.string(key + "name") : fmt::format("inclusion_{}", k);
+    const std::string& material = c.string(key + "material");
+    if (!exists(material)) {
+      problems.add(c.where(key + "material"), key + "material",
+                   fmt::format("no material named '{}' (defined: {})", material, fmt::join(names, ", ")));
+      continue;
+    }
+    const auto it = std::find(phase_names.begin(), phase_names.end(), material);
+    inc.phase = static_cast<std::uint8_t>(it - phase_names.begin());
+    if (it == phase_names.end()) phase_names.push_back(material);
+    inc.shape = read_shape(c, key, problems);
+    s.inclusions.push_back(inc);
+  }
+  if (phase_names.size() > 255) problems.add(c.where("phases"), "phases", "at most 255 phases");
+  for (std::size_t ph = 0; ph < phase_names.size(); ++ph) {
+    const std::string m = "materials." + phase_names[ph] + ".";
+    s.materials.push_back(read_material(c, phase_names[ph], true, problems));
+    if (c.string(m + "calibration") == "auto" && c.has(m + "youngs_modulus") && c.has(m + "poisson_ratio"))
+      s.auto_calibration.materials.push_back(ph);
+  }
+  if (s.auto_calibration.enabled()) {
+    s.auto_calibration.file = relative_to_case(c, c.string("calibration.file"));
+    s.auto_calibration.options = read_calibration_options(c, problems);
+  }
+  const std::string& stiffness = c.string("phases.mixing.stiffness");
+  s.mixing.stiffness = stiffness == "arithmetic" ? StiffnessMixing::arithmetic
+                       : stiffness == "matrix"   ? StiffnessMixing::matrix
+                                                 : StiffnessMixing::harmonic;
+  const std::string& cte = c.string("phases.mixing.cte");
+  s.mixing.cte = cte == "arithmetic" ? CteMixing::arithmetic : cte == "matrix" ? CteMixing::matrix : CteMixing::series;
 }
 
 RunSettings translate(const Config& c) {
@@ -294,20 +408,7 @@ RunSettings translate(const Config& c) {
   s.packing = read_packing(c, problems);
   s.bonding = read_bonding(c, problems);
 
-  // Material.
-  const std::string& name = c.string("phases.default");
-  if (default_material_exists(c, problems)) {
-    s.material = read_material(c, name, true, problems);
-    const std::string m = "materials." + name + ".";
-    if (c.string(m + "calibration") == "auto" && c.has(m + "youngs_modulus") && c.has(m + "poisson_ratio")) {
-      s.auto_calibration.enabled = true;
-      s.auto_calibration.youngs_modulus = c.real(m + "youngs_modulus");
-      s.auto_calibration.poisson_ratio = c.real(m + "poisson_ratio");
-      s.auto_calibration.file = relative_to_case(c, c.string("calibration.file"));
-      s.auto_calibration.options = read_calibration_options(c, problems);
-    }
-  }
-
+  read_phases(c, s, problems);
   // Dynamics.
   if (!c.is_auto("dynamics.dt")) s.dt = c.real("dynamics.dt");
   s.safety_factor = c.real("dynamics.safety_factor");
@@ -368,6 +469,22 @@ RunSettings translate(const Config& c) {
     if (has_table && face.kind == FaceKind::prescribed_displacement)
       if (auto t = read_table(c, key + ".displacement", problems)) face.displacement = *t;
   }
+
+  for (const std::string& name : c.names("probes")) {
+    const std::string k = "probes." + name + ".";
+    const auto x = c.reals(k + "position");
+    const Vec3 position(x[0], x[1], x[2]);
+    if (!(position.array() >= s.packing.box.lo.array()).all() || !(position.array() <= s.packing.box.hi.array()).all())
+      problems.add(c.where(k + "position"), k + "position", "the probe point is outside packing.box");
+    s.probes.push_back({name, position, c.real(k + "radius")});
+  }
+  const std::string& normal = c.string("output.slice.normal");
+  s.slice.enabled = normal != "none";
+  s.slice.axis = normal == "y" ? 1 : normal == "z" ? 2 : 0;
+  if (!c.is_auto("output.slice.position")) s.slice.position = c.real("output.slice.position");
+  if (!c.is_auto("output.slice.thickness")) s.slice.thickness = c.real("output.slice.thickness");
+  if (!s.slice.enabled && (!c.is_auto("output.slice.position") || !c.is_auto("output.slice.thickness")))
+    problems.add(c.where("output.slice"), "output.slice.normal", "a slice position or thickness needs output.slice.normal");
 
   s.series_every = c.integer("output.series_every");
   s.vtu_every = c.integer("output.vtu_every");

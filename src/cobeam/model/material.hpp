@@ -1,6 +1,7 @@
 #pragma once
 // A material as the user states it (macro properties for reference, micro beam parameters used by
 // the bonds). Values are SI. The calibration issue fills the micro parameters from the macro ones.
+#include <optional>
 #include <string>
 
 namespace cobeam {
@@ -12,6 +13,9 @@ struct Material {
   double radius_ratio = 0;         // r_mu, dimensionless: beam radius / mean particle radius
   double poisson_ratio_micro = 0.3;  // nu_mu, sets G_mu = E_mu / (2 (1 + nu_mu))
   double cte = 0;                  // alpha_mu, 1/K
+  // Macroscopic targets, when the case states them (calibration; analytic references).
+  std::optional<double> youngs_modulus;  // E, Pa
+  std::optional<double> poisson_ratio;   // nu
 
   double shear_modulus_micro() const { return youngs_modulus_micro / (2.0 * (1.0 + poisson_ratio_micro)); }
 };

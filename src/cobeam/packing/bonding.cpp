@@ -25,16 +25,34 @@ Vec3 perpendicular(const Vec3& n) {
 struct BondMaterial {
   double youngs_modulus, shear_modulus, radius_ratio, cte;
 };
-BondMaterial mix(const std::vector<Material>& materials, std::uint8_t phase_a, std::uint8_t phase_b, double ra,
-                 double rb) {
+BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rules, std::uint8_t phase_a,
+                 std::uint8_t phase_b, double ra, double rb) {
   const Material& a = materials[phase_a];
   const Material& b = materials[phase_b];
   if (phase_a == phase_b) return {a.youngs_modulus_micro, a.shear_modulus_micro(), a.radius_ratio, a.cte};
-  const double e = 2.0 * a.youngs_modulus_micro * b.youngs_modulus_micro /
-                   (a.youngs_modulus_micro + b.youngs_modulus_micro);
-  const double nu = 0.5 * (a.poisson_ratio_micro + b.poisson_ratio_micro);
-  return {e, e / (2.0 * (1.0 + nu)), 0.5 * (a.radius_ratio + b.radius_ratio),
-          (ra * a.cte + rb * b.cte) / (ra + rb)};
+  const Material& matrix = materials[0];
+  BondMaterial m{};
+  switch (rules.stiffness) {
+    case StiffnessMixing::matrix:
+      m.youngs_modulus = matrix.youngs_modulus_micro;
+      m.shear_modulus = matrix.shear_modulus_micro();
+      m.radius_ratio = matrix.radius_ratio;
+      break;
+    case StiffnessMixing::harmonic:
+    case StiffnessMixing::arithmetic: {
+      const double ea = a.youngs_modulus_micro, eb = b.youngs_modulus_micro;
+      m.youngs_modulus = rules.stiffness == StiffnessMixing::harmonic ? 2.0 * ea * eb / (ea + eb) : 0.5 * (ea + eb);
+      m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + 0.5 * (a.poisson_ratio_micro + b.poisson_ratio_micro)));
+      m.radius_ratio = 0.5 * (a.radius_ratio + b.radius_ratio);
+      break;
+    }
+  }
+  switch (rules.cte) {
+    case CteMixing::series: m.cte = (ra * a.cte + rb * b.cte) / (ra + rb); break;
+    case CteMixing::arithmetic: m.cte = 0.5 * (a.cte + b.cte); break;
+    case CteMixing::matrix: m.cte = matrix.cte; break;
+  }
+  return m;
 }
 
 }  // namespace
@@ -116,7 +134,7 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     COBEAM_VERIFY(length > 0, "particles " << src_i << " and " << src_j << " coincide");
     const Vec3 n0 = d / length;
     const Vec3 t0 = perpendicular(n0);
-    const BondMaterial bm = mix(materials, p.phase[i], p.phase[j], p.radius[i], p.radius[j]);
+    const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j]);
     const double a = bm.radius_ratio * 0.5 * (p.radius[i] + p.radius[j]);
     const BeamStiffness k = beam_stiffness(bm.youngs_modulus, bm.shear_modulus, a, length);
     b.i.push_back(i);

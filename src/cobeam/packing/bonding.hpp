@@ -11,6 +11,18 @@
 
 namespace cobeam {
 
+/// Parameters of a bond between two phases (METHOD.md section 3; the paper is silent). Stiffness:
+/// harmonic mean of E_mu (two half-beams in series, exact for the axial mode), arithmetic mean, or
+/// the matrix's (phase 0) values; r_mu and nu_mu are averaged arithmetically except under `matrix`,
+/// which takes all three from phase 0. CTE: series (radius-weighted, exact for the free length of
+/// two half-beams), arithmetic mean, or the matrix's.
+enum class StiffnessMixing { harmonic, arithmetic, matrix };
+enum class CteMixing { series, arithmetic, matrix };
+struct MixingRules {
+  StiffnessMixing stiffness = StiffnessMixing::harmonic;
+  CteMixing cte = CteMixing::series;
+};
+
 struct ModelBuildOptions {
   double gap_tolerance = 0;  // m; a pair with |x_i - x_j| - (R_i + R_j) <= this is bonded
   double density_scale = 1;  // s_rho: multiplies every mass and inertia (explicit mass scaling)
@@ -19,6 +31,7 @@ struct ModelBuildOptions {
   bool correct_density_for_packing_fraction = true;
   // Particles with no bond are left out of the model (Model::dropped_unbonded counts them).
   bool drop_unbonded = true;
+  MixingRules mixing;  // bonds between two phases
 };
 
 /// How a case chooses its bonds: a gap tolerance in mean diameters, or a target mean coordination

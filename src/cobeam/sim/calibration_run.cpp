@@ -95,71 +95,76 @@ nlohmann::json run_calibration(const io::CalibrationSettings& s, const std::stri
   return j;
 }
 
-Material resolve_auto_calibration(const RunSettings& run, const nlohmann::json& resolved_case,
-                                  nlohmann::json& record) {
+std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlohmann::json& resolved_case,
+                                               nlohmann::json& record) {
   const auto& a = run.auto_calibration;
-  COBEAM_VERIFY(a.enabled, "no auto calibration requested");
-  const Material& mat = run.material;
+  COBEAM_VERIFY(a.enabled(), "no auto calibration requested");
   const Packing packing = make_packing(run.packing);
   const ModelBuildOptions build =
       model_build_options(packing, run.bonding, run.correct_density_for_packing_fraction);
   const std::string hash = packing_hash(packing);
   record = {{"file", a.file}, {"packing_hash", hash}};
 
-  // Reuse the file when it was made on this packing, with these targets and this nu_mu.
+  // Reuse the file when it was made on this packing, with these targets and this nu_mu, for every
+  // material that asks for it.
   std::string mismatch;
-  if (fs::exists(a.file)) {
+  nlohmann::json file;
+  if (!fs::exists(a.file)) {
+    mismatch = "it does not exist";
+  } else {
     std::ifstream in(a.file);
-    nlohmann::json j;
     try {
-      j = nlohmann::json::parse(in);
+      file = nlohmann::json::parse(in);
     } catch (const nlohmann::json::exception& e) {
       throw UserError(fmt::format("{}: not a calibration file ({})", a.file, e.what()));
     }
-    const auto m = j.value("/materials"_json_pointer / mat.name, nlohmann::json{});
-    if (j.value("/packing/hash"_json_pointer, std::string()) != hash)
+    if (file.value("/packing/hash"_json_pointer, std::string()) != hash)
       mismatch = "it was made on another packing";
-    else if (j.value("/packing/gap_tolerance"_json_pointer, 0.0) != build.gap_tolerance)
+    else if (file.value("/packing/gap_tolerance"_json_pointer, 0.0) != build.gap_tolerance)
       mismatch = "its bonding gap tolerance differs";
-    else if (m.is_null())
-      mismatch = fmt::format("it has no material '{}'", mat.name);
-    else if (m.value("/target/youngs_modulus"_json_pointer, 0.0) != a.youngs_modulus ||
-             m.value("/target/poisson_ratio"_json_pointer, 0.0) != a.poisson_ratio)
-      mismatch = "its targets differ";
-    else if (m.value("/micro/poisson_ratio"_json_pointer, 0.0) != mat.poisson_ratio_micro)
-      mismatch = "its poisson_ratio_micro differs";
-    if (mismatch.empty()) {
-      Material out = mat;
-      out.youngs_modulus_micro = m.at("/micro/youngs_modulus"_json_pointer).get<double>();
-      out.radius_ratio = m.at("/micro/radius_ratio"_json_pointer).get<double>();
-      record["source"] = "reused";
-      record["check"] = m["check"];
-      log::info("calibration of {} reused from {}: E_mu = {:.6g} Pa, r_mu = {:.5f}", mat.name, a.file,
-                out.youngs_modulus_micro, out.radius_ratio);
-      record["micro"] = {{"youngs_modulus", out.youngs_modulus_micro}, {"radius_ratio", out.radius_ratio},
-                         {"poisson_ratio", out.poisson_ratio_micro}};
-      return out;
+    for (std::size_t k = 0; k < a.materials.size() && mismatch.empty(); ++k) {
+      const Material& mat = run.materials[a.materials[k]];
+      const auto m = file.value("/materials"_json_pointer / mat.name, nlohmann::json{});
+      if (m.is_null())
+        mismatch = fmt::format("it has no material '{}'", mat.name);
+      else if (m.value("/target/youngs_modulus"_json_pointer, 0.0) != mat.youngs_modulus.value_or(0) ||
+               m.value("/target/poisson_ratio"_json_pointer, 0.0) != mat.poisson_ratio.value_or(0))
+        mismatch = fmt::format("the targets of '{}' differ", mat.name);
+      else if (m.value("/micro/poisson_ratio"_json_pointer, 0.0) != mat.poisson_ratio_micro)
+        mismatch = fmt::format("the poisson_ratio_micro of '{}' differs", mat.name);
     }
-    log::info("calibration file {} not reused: {}; calibrating", a.file, mismatch);
-    record["not_reused_because"] = mismatch;
   }
-  io::CalibrationSettings cs;
-  cs.packing = run.packing;
-  cs.bonding = run.bonding;
-  cs.correct_density_for_packing_fraction = run.correct_density_for_packing_fraction;
-  cs.targets.push_back({mat, a.youngs_modulus, a.poisson_ratio});
-  cs.options = a.options;
-  const nlohmann::json j = calibration_json(cs, resolved_case);
-  const fs::path file(a.file);
-  if (file.has_parent_path()) fs::create_directories(file.parent_path());
-  io::write_json_atomically(file, j);
-  const auto& m = j["materials"][mat.name];
-  Material out = mat;
-  out.youngs_modulus_micro = m["micro"]["youngs_modulus"].get<double>();
-  out.radius_ratio = m["micro"]["radius_ratio"].get<double>();
-  record["source"] = "computed";
-  record["check"] = m["check"];
-  record["micro"] = m["micro"];
+  if (!mismatch.empty()) {
+    if (fs::exists(a.file)) {
+      log::info("calibration file {} not reused: {}; calibrating", a.file, mismatch);
+      record["not_reused_because"] = mismatch;
+    }
+    io::CalibrationSettings cs;
+    cs.packing = run.packing;
+    cs.bonding = run.bonding;
+    cs.correct_density_for_packing_fraction = run.correct_density_for_packing_fraction;
+    for (std::size_t index : a.materials) {
+      const Material& mat = run.materials[index];
+      cs.targets.push_back({mat, *mat.youngs_modulus, *mat.poisson_ratio});
+    }
+    cs.options = a.options;
+    file = calibration_json(cs, resolved_case);
+    const fs::path path(a.file);
+    if (path.has_parent_path()) fs::create_directories(path.parent_path());
+    io::write_json_atomically(path, file);
+  }
+  record["source"] = mismatch.empty() ? "reused" : "computed";
+  std::vector<Material> out = run.materials;
+  for (std::size_t index : a.materials) {
+    Material& mat = out[index];
+    const auto& m = file["materials"][mat.name];
+    mat.youngs_modulus_micro = m["micro"]["youngs_modulus"].get<double>();
+    mat.radius_ratio = m["micro"]["radius_ratio"].get<double>();
+    record["materials"][mat.name] = {{"micro", m["micro"]}, {"check", m["check"]}};
+    if (mismatch.empty())
+      log::info("calibration of {} reused from {}: E_mu = {:.6g} Pa, r_mu = {:.5f}", mat.name, a.file,
+                mat.youngs_modulus_micro, mat.radius_ratio);
+  }
   return out;
 }
 

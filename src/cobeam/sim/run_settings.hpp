@@ -12,7 +12,9 @@
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/material.hpp"
 #include "cobeam/packing/bonding.hpp"
+#include "cobeam/measure/probes.hpp"
 #include "cobeam/packing/packing_source.hpp"
+#include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
 
@@ -21,14 +23,18 @@ namespace cobeam {
 struct RunSettings {
   PackingSettings packing;
   BondingSettings bonding;
-  Material material;                    // homogeneous sample (phases arrive with the composite issue)
-  // materials.NAME.calibration = "auto": the micro parameters come from `calibration_file` when it
-  // matches this packing and these targets, or from a calibration run first (which writes it).
+  // Materials in phase order: [0] is phases.default (the matrix), then those of the inclusions.
+  std::vector<Material> materials;
+  std::vector<Inclusion> inclusions;
+  MixingRules mixing;
+  // materials.NAME.calibration = "auto": the micro parameters of these materials (indices into
+  // `materials`, each with its macro targets) come from `file` when it matches this packing and
+  // these targets, or from a calibration run first (which writes it).
   struct AutoCalibration {
-    bool enabled = false;
-    double youngs_modulus = 0, poisson_ratio = 0;  // targets
-    std::string file;                              // calibration.json
+    std::vector<std::size_t> materials;
+    std::string file;  // calibration.json
     CalibrationOptions options;
+    bool enabled() const { return !materials.empty(); }
   } auto_calibration;
   bool correct_density_for_packing_fraction = true;
   double density_scale = 1;
@@ -45,6 +51,14 @@ struct RunSettings {
 
   std::array<FaceSettings, 6> faces;
   std::optional<double> layer_thickness;  // m; empty: one mean diameter
+
+  std::vector<ProbeSettings> probes;
+  struct SliceRequest {
+    bool enabled = false;
+    int axis = 0;                      // plane normal
+    std::optional<double> position;    // m; empty: the box centre
+    std::optional<double> thickness;   // m; empty: one mean diameter
+  } slice;
 
   std::int64_t series_every = 100;  // steps between series.csv rows (and the last step)
   std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -15,8 +17,11 @@
 #include "cobeam/core/progress.hpp"
 #include "cobeam/io/atomic_file.hpp"
 #include "cobeam/io/csv_writer.hpp"
+#include "cobeam/analytic/effective_properties.hpp"
 #include "cobeam/io/vtu_writer.hpp"
 #include "cobeam/measure/face_measure.hpp"
+#include "cobeam/measure/probes.hpp"
+#include "cobeam/measure/slice.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_source.hpp"
@@ -46,14 +51,19 @@ std::vector<std::string> series_header() {
 
 class FrameWriter {
  public:
-  explicit FrameWriter(const fs::path& out) : dir_(out / "vtu"), series_((out / "particles.pvd").string()) {
+  FrameWriter(const fs::path& out, std::optional<SliceSettings> slice)
+      : dir_(out / "vtu"), slice_dir_(out / "slices"), series_((out / "particles.pvd").string()), slice_(slice) {
     fs::create_directories(dir_);
+    if (slice_) fs::create_directories(slice_dir_);
   }
-  void write(const Model& m, std::int64_t step, double time) {
+  void write(const Model& m, std::int64_t step, double time, double temperature_change) {
     const Particles& p = m.particles;
     displacement_.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) displacement_[k] = p.position[k] - p.initial_position[k];
     const ParticleStress stress = zhou_particle_stress(m);
+    if (slice_)
+      write_slice_csv(slice_dir_ / fmt::format("slice_{:06d}.csv", frames_), *slice_, p, stress,
+                      {step, time, temperature_change});
     const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
     io::write_particles_vtu(
         (dir_ / name).string(), p.position,
@@ -69,14 +79,103 @@ class FrameWriter {
   std::int64_t last_step() const { return last_step_; }
 
  private:
-  fs::path dir_;
+  fs::path dir_, slice_dir_;
   io::PvdSeries series_;
+  std::optional<SliceSettings> slice_;
   std::vector<Vec3> displacement_;
   int frames_ = 0;
   std::int64_t last_step_ = -1;
 };
 
 nlohmann::json vec_json(const Vec3& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+
+// The axis shared by every cylinder inclusion when all are parallel to one box axis, else -1.
+int fibre_axis(const std::vector<Inclusion>& inclusions) {
+  int axis = -1;
+  for (const Inclusion& inc : inclusions) {
+    if (inc.shape.kind != ShapeKind::cylinder) continue;
+    const int a = inc.shape.aligned_axis();
+    if (a < 0 || (axis >= 0 && a != axis)) return -1;
+    axis = a;
+  }
+  return axis;
+}
+
+// Per phase: particle count, volume fraction by particle volume (of the bonded model), and the
+// geometric fraction of its inclusion shapes in the box (the matrix: one minus the others).
+nlohmann::json phase_report(const Model& model, const RunSettings& s) {
+  const Particles& p = model.particles;
+  std::vector<double> volume(s.materials.size(), 0.0);
+  std::vector<std::size_t> count(s.materials.size(), 0);
+  double total = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v = std::pow(p.radius[i], 3);
+    volume[p.phase[i]] += v;
+    ++count[p.phase[i]];
+    total += v;
+  }
+  std::vector<double> geometric(s.materials.size(), 0.0);
+  bool exact = true;
+  for (const Inclusion& inc : s.inclusions) {
+    const GeometricFraction g = geometric_volume_fraction(inc.shape, model.box);
+    geometric[inc.phase] += g.value;
+    exact = exact && g.exact;
+  }
+  geometric[0] = 1.0 - std::accumulate(geometric.begin() + 1, geometric.end(), 0.0);
+  nlohmann::json j;
+  for (std::size_t ph = 0; ph < s.materials.size(); ++ph) {
+    j[s.materials[ph].name] = {{"index", ph},
+                               {"particles", count[ph]},
+                               {"volume_fraction", total > 0 ? volume[ph] / total : 0.0},
+                               {"geometric_volume_fraction", geometric[ph]},
+                               {"geometric_fraction_exact", exact}};
+    log::info("phase {} ({}): {} particles, volume fraction {:.4f} by particle volume, {:.4f} geometric", ph,
+              s.materials[ph].name, count[ph], total > 0 ? volume[ph] / total : 0.0, geometric[ph]);
+    if (ph > 0 && count[ph] == 0)
+      log::warn("phase {} has no particle: its inclusions are smaller than the particles or outside the box",
+                s.materials[ph].name);
+  }
+  return j;
+}
+
+// Closed-form references for a two-phase composite whose cylinders share one box axis, when both
+// materials state their macroscopic E and nu (docs/theory/composite_analytic.md). Uses the
+// geometric fibre fraction.
+nlohmann::json analytic_references(const RunSettings& s, const nlohmann::json& phases) {
+  if (s.materials.size() != 2) return nullptr;
+  const Material& m = s.materials[0];
+  const Material& f = s.materials[1];
+  if (!m.youngs_modulus || !m.poisson_ratio || !f.youngs_modulus || !f.poisson_ratio) return nullptr;
+  const analytic::Phase matrix{*m.youngs_modulus, *m.poisson_ratio, m.cte};
+  const analytic::Phase fibre{*f.youngs_modulus, *f.poisson_ratio, f.cte};
+  const double fraction = phases[f.name]["geometric_volume_fraction"].get<double>();
+  const analytic::UdCteResult ud = analytic::ud_composite_cte(matrix, fibre, fraction);
+  const analytic::Bounds hs = analytic::hashin_shtrikman_cte_bounds(matrix, fibre, fraction);
+  return {{"contrast", f.cte / m.cte},
+          {"matrix_cte", m.cte},
+          {"inclusion_fraction", fraction},
+          {"cca_axial", ud.axial},
+          {"cca_transverse", ud.transverse},
+          {"ud_axial_lower", ud.axial_bounds.lower},
+          {"ud_axial_upper", ud.axial_bounds.upper},
+          {"ud_transverse_lower", ud.transverse_bounds.lower},
+          {"ud_transverse_upper", ud.transverse_bounds.upper},
+          {"hs_lower", hs.lower},
+          {"hs_upper", hs.upper},
+          {"schapery_axial", ud.schapery.axial},
+          {"schapery_transverse", ud.schapery.transverse}};
+}
+
+nlohmann::json probe_json(const ProbeValue& v) {
+  const Mat3& t = v.tensor;
+  return {{"radius", v.radius},
+          {"particles", v.particles},
+          {"trace", v.first_invariant},
+          {"mean_stress", v.mean},
+          {"von_mises", v.von_mises},
+          {"trace_std", v.first_invariant_std},
+          {"tensor", {{"xx", t(0, 0)}, {"yy", t(1, 1)}, {"zz", t(2, 2)}, {"yz", t(1, 2)}, {"xz", t(0, 2)}, {"xy", t(0, 1)}}}};
+}
 
 }  // namespace
 
@@ -90,16 +189,18 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   // A previous result in this folder would look like this run's: remove it (and its frames) first.
   fs::remove(out / "summary.json");
   fs::remove(out / "particles.pvd");
-  if (fs::is_directory(out / "vtu"))
-    for (const auto& entry : fs::directory_iterator(out / "vtu"))
-      if (entry.path().extension() == ".vtu" && entry.path().filename().string().starts_with("particles_"))
-        fs::remove(entry.path());
+  for (const auto& [folder, prefix] : {std::pair{"vtu", "particles_"}, std::pair{"slices", "slice_"}})
+    if (fs::is_directory(out / folder))
+      for (const auto& entry : fs::directory_iterator(out / folder))
+        if (entry.path().filename().string().starts_with(prefix)) fs::remove(entry.path());
 
   // Model.
   const Packing packing = make_packing(s.packing);
-  const ModelBuildOptions build = model_build_options(packing, s.bonding,
-                                                      s.correct_density_for_packing_fraction, s.density_scale);
-  Model model = build_model(packing, {s.material}, std::vector<std::uint8_t>(packing.size(), 0), build);
+  ModelBuildOptions build = model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction,
+                                                s.density_scale);
+  build.mixing = s.mixing;
+  Model model = build_model(packing, s.materials, assign_phases(packing, s.inclusions), build);
+  const nlohmann::json phases = phase_report(model, s);
   const BondingStats stats = bonding_stats(model);
   log::info("packing: {} particles in [{:g}, {:g}] x [{:g}, {:g}] x [{:g}, {:g}] m, packing fraction {:.4f}",
             packing.size(), packing.box.lo.x(), packing.box.hi.x(), packing.box.lo.y(), packing.box.hi.y(),
@@ -143,7 +244,13 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
 
   // Observers.
   io::CsvWriter series((out / "series.csv").string(), series_header());
-  FrameWriter frames(out);
+  std::optional<SliceSettings> slice;
+  if (s.slice.enabled) {
+    const int a = s.slice.axis;
+    slice = SliceSettings{true, a, s.slice.position.value_or(0.5 * (model.box.lo[a] + model.box.hi[a])),
+                          s.slice.thickness.value_or(2.0 * model.particles.mean_radius())};
+  }
+  FrameWriter frames(out, slice);
   FaceMeasures faces{};
   Vec3 cte = Vec3::Zero();
   double kinetic = 0, elastic = 0;
@@ -162,7 +269,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     series.row(row);
   };
   observe(0);
-  frames.write(model, 0, 0.0);
+  frames.write(model, 0, 0.0, integrator.temperature_change());
 
   Progress progress(steps, s.progress);
   const auto loop_start = std::chrono::steady_clock::now();
@@ -170,7 +277,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     integrator.step();
     if (step % s.series_every == 0 || step == steps) observe(step);
     if ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps)
-      if (frames.last_step() != step) frames.write(model, step, integrator.time());
+      if (frames.last_step() != step) frames.write(model, step, integrator.time(), integrator.temperature_change());
     progress.update(step, integrator.time());
   }
   const double loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
@@ -179,8 +286,37 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   nlohmann::json summary;
   summary["version"] = COBEAM_VERSION;
   summary["git_commit"] = COBEAM_GIT_COMMIT;
+  const Material& matrix = s.materials.front();
   summary["cte"] = vec_json(cte);
-  summary["cte_relative_to_bond"] = vec_json(cte / s.material.cte);
+  summary["cte_relative_to_bond"] = vec_json(cte / matrix.cte);
+  if (const int axial = fibre_axis(s.inclusions); axial >= 0) {
+    const double along = cte[axial];
+    const double across = 0.5 * (cte[(axial + 1) % 3] + cte[(axial + 2) % 3]);
+    summary["axial_axis"] = std::string(1, "xyz"[axial]);
+    summary["cte_axial"] = along;
+    summary["cte_transverse"] = across;
+    summary["cte_axial_relative"] = along / matrix.cte;
+    summary["cte_transverse_relative"] = across / matrix.cte;
+    if (auto a = analytic_references(s, phases); !a.is_null()) summary["analytic"] = a;
+  }
+  summary["phases"] = phases;
+  if (!s.probes.empty()) {
+    const ParticleStress stress = zhou_particle_stress(model);
+    const double diameter = 2.0 * model.particles.mean_radius();
+    for (const ProbeSettings& probe : s.probes) {
+      nlohmann::json j = probe_json(probe_stress(model.particles, stress, probe.position, probe.radius_diameters * diameter));
+      j["position"] = {probe.position.x(), probe.position.y(), probe.position.z()};
+      j["radius_diameters"] = probe.radius_diameters;
+      for (double r : {2.0, 3.0, 5.0})
+        j["at_radius"][fmt::format("{:g}", r)] = probe_json(probe_stress(model.particles, stress, probe.position, r * diameter));
+      summary["probes"][probe.name] = j;
+    }
+  }
+  if (slice)
+    summary["slice"] = {{"normal", std::string(1, "xyz"[slice->axis])},
+                        {"position", slice->position},
+                        {"thickness", slice->thickness},
+                        {"folder", "slices"}};
   summary["counts"] = {{"particles", model.particles.size()},
                        {"bonds", stats.bonds},
                        {"packing_particles", packing.size()},
@@ -219,12 +355,22 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     final_state["reaction"][std::string(face_names[fi])] = constraints.reactions()[fi][face_axis(f)];
   }
   summary["final"] = final_state;
-  summary["material"] = {{"name", s.material.name},
-                         {"youngs_modulus_micro", s.material.youngs_modulus_micro},
-                         {"radius_ratio", s.material.radius_ratio},
-                         {"poisson_ratio_micro", s.material.poisson_ratio_micro},
-                         {"cte", s.material.cte},
-                         {"density", s.material.density}};
+  for (const Material& m : s.materials) {
+    nlohmann::json j = {{"youngs_modulus_micro", m.youngs_modulus_micro},
+                        {"radius_ratio", m.radius_ratio},
+                        {"poisson_ratio_micro", m.poisson_ratio_micro},
+                        {"cte", m.cte},
+                        {"density", m.density}};
+    if (m.youngs_modulus) j["youngs_modulus"] = *m.youngs_modulus;
+    if (m.poisson_ratio) j["poisson_ratio"] = *m.poisson_ratio;
+    summary["materials"][m.name] = j;
+  }
+  summary["mixing"] = {{"stiffness", s.mixing.stiffness == StiffnessMixing::harmonic     ? "harmonic"
+                                     : s.mixing.stiffness == StiffnessMixing::arithmetic ? "arithmetic"
+                                                                                         : "matrix"},
+                       {"cte", s.mixing.cte == CteMixing::series       ? "series"
+                               : s.mixing.cte == CteMixing::arithmetic ? "arithmetic"
+                                                                       : "matrix"}};
   if (!calibration.is_null()) summary["calibration"] = calibration;
   summary["case"] = resolved_case;
   io::write_json_atomically(out / "summary.json", summary);

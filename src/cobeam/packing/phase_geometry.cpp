@@ -1,0 +1,95 @@
+#include "cobeam/packing/phase_geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "cobeam/core/error.hpp"
+
+namespace cobeam {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+bool Shape::contains(const Vec3& x) const {
+  switch (kind) {
+    case ShapeKind::sphere: return (x - centre).squaredNorm() <= radius * radius;
+    case ShapeKind::cylinder: {
+      const Vec3 d = x - centre;
+      return (d - d.dot(axis) * axis).squaredNorm() <= radius * radius;
+    }
+    case ShapeKind::box: return (x.array() >= box.lo.array()).all() && (x.array() <= box.hi.array()).all();
+  }
+  return false;
+}
+
+int Shape::aligned_axis() const {
+  if (kind != ShapeKind::cylinder) return -1;
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(std::abs(axis[a]) - 1.0) < 1e-12) return a;
+  return -1;
+}
+
+std::vector<std::uint8_t> assign_phases(const Packing& packing, const std::vector<Inclusion>& inclusions,
+                                        std::uint8_t default_phase) {
+  std::vector<std::uint8_t> phase(packing.size(), default_phase);
+  std::vector<int> owner(packing.size(), -1);
+  for (std::size_t k = 0; k < inclusions.size(); ++k) {
+    const Inclusion& inc = inclusions[k];
+    for (std::size_t p = 0; p < packing.size(); ++p) {
+      if (!inc.shape.contains(packing.centre[p])) continue;
+      if (owner[p] >= 0) {
+        const Vec3& x = packing.centre[p];
+        throw UserError(fmt::format(
+            "phases.inclusions.{} and phases.inclusions.{} overlap: particle {} at ({:g}, {:g}, {:g}) m lies in both "
+            "(inclusions must be disjoint)",
+            inclusions[static_cast<std::size_t>(owner[p])].name, inc.name, p, x.x(), x.y(), x.z()));
+      }
+      owner[p] = static_cast<int>(k);
+      phase[p] = inc.phase;
+    }
+  }
+  return phase;
+}
+
+GeometricFraction geometric_volume_fraction(const Shape& shape, const Box& box) {
+  const Vec3 size = box.hi - box.lo;
+  const double volume = size.prod();
+  switch (shape.kind) {
+    case ShapeKind::box: {
+      double v = 1;
+      for (int a = 0; a < 3; ++a)
+        v *= std::max(0.0, std::min(shape.box.hi[a], box.hi[a]) - std::max(shape.box.lo[a], box.lo[a]));
+      return {v / volume, true};
+    }
+    case ShapeKind::sphere:
+      if (((shape.centre.array() - shape.radius) >= box.lo.array()).all() &&
+          ((shape.centre.array() + shape.radius) <= box.hi.array()).all())
+        return {4.0 / 3.0 * pi * std::pow(shape.radius, 3) / volume, true};
+      break;
+    case ShapeKind::cylinder: {
+      const int a = shape.aligned_axis();
+      if (a < 0) break;
+      bool inside = true;
+      for (int b = 0; b < 3; ++b)
+        if (b != a)
+          inside = inside && shape.centre[b] - shape.radius >= box.lo[b] && shape.centre[b] + shape.radius <= box.hi[b];
+      if (inside) return {pi * shape.radius * shape.radius * size[a] / volume, true};
+      break;
+    }
+  }
+  // Midpoint rule: error of order (surface cells / all cells), about 1e-3 at 256^3.
+  const int n = 256;
+  std::size_t in = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vec3 x = box.lo + Vec3((i + 0.5) / n * size.x(), (j + 0.5) / n * size.y(), (k + 0.5) / n * size.z());
+        in += shape.contains(x) ? 1 : 0;
+      }
+  return {static_cast<double>(in) / (static_cast<double>(n) * n * n), false};
+}
+
+}  // namespace cobeam

@@ -1,0 +1,117 @@
+// Phases from geometry: membership of each shape, the exact geometric volume fractions against
+// closed forms, the grid estimate against an independent closed form (a cylinder cut by the box),
+// and overlapping inclusions as an input error.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cobeam/core/error.hpp"
+#include "cobeam/packing/phase_geometry.hpp"
+
+namespace {
+
+using namespace cobeam;
+constexpr double pi = 3.14159265358979323846;
+
+Box unit_box() {
+  Box b;
+  b.hi = Vec3::Ones();
+  return b;
+}
+
+Shape cylinder_x(double y, double z, double r) {
+  Shape s;
+  s.kind = ShapeKind::cylinder;
+  s.centre = Vec3(0.3, y, z);  // any point on the axis
+  s.axis = Vec3::UnitX();
+  s.radius = r;
+  return s;
+}
+
+TEST(PhaseGeometry, ShapesContainWhatTheyShould) {
+  const Shape c = cylinder_x(0.5, 0.5, 0.25);
+  EXPECT_TRUE(c.contains(Vec3(0.0, 0.5, 0.74)));   // anywhere along the axis
+  EXPECT_TRUE(c.contains(Vec3(0.99, 0.5, 0.26)));
+  EXPECT_FALSE(c.contains(Vec3(0.5, 0.5, 0.76)));
+  EXPECT_EQ(c.aligned_axis(), 0);
+  Shape tilted = c;
+  tilted.axis = Vec3(1, 1, 0).normalized();
+  EXPECT_EQ(tilted.aligned_axis(), -1);
+  // Distance from the tilted axis through (0.3, 0.5, 0.5): the point (0.4, 0.6, 0.5) lies on it.
+  EXPECT_TRUE(tilted.contains(Vec3(0.4, 0.6, 0.5)));
+  EXPECT_FALSE(tilted.contains(Vec3(0.5, 0.3, 0.5)));  // 0.2 sqrt(2) = 0.28 from the axis
+
+  Shape s;
+  s.kind = ShapeKind::sphere;
+  s.centre = Vec3(0.5, 0.5, 0.5);
+  s.radius = 0.1;
+  EXPECT_TRUE(s.contains(Vec3(0.55, 0.55, 0.55)));
+  EXPECT_FALSE(s.contains(Vec3(0.56, 0.56, 0.56)));  // 0.104 from the centre
+
+  Shape b;
+  b.kind = ShapeKind::box;
+  b.box.lo = Vec3(0.1, 0.2, 0.3);
+  b.box.hi = Vec3(0.2, 0.4, 0.6);
+  EXPECT_TRUE(b.contains(Vec3(0.15, 0.3, 0.5)));
+  EXPECT_FALSE(b.contains(Vec3(0.25, 0.3, 0.5)));
+}
+
+TEST(PhaseGeometry, ExactFractionsMatchClosedForms) {
+  const Box box = unit_box();
+  const GeometricFraction c = geometric_volume_fraction(cylinder_x(0.5, 0.5, 0.25), box);
+  EXPECT_TRUE(c.exact);
+  EXPECT_DOUBLE_EQ(c.value, pi / 16);  // the paper's fibre: 19.6 %
+  Shape s;
+  s.kind = ShapeKind::sphere;
+  s.centre = Vec3::Constant(0.5);
+  s.radius = 0.3;
+  EXPECT_DOUBLE_EQ(geometric_volume_fraction(s, box).value, 4.0 / 3.0 * pi * 0.027);
+  Shape b;
+  b.kind = ShapeKind::box;
+  b.box.lo = Vec3(-1, 0.5, 0.5);  // clipped by the sample box to 1 x 0.5 x 0.5
+  b.box.hi = Vec3(2, 2, 0.75);
+  EXPECT_DOUBLE_EQ(geometric_volume_fraction(b, box).value, 0.125);
+}
+
+TEST(PhaseGeometry, GridEstimateOfACutCylinderMatchesTheCircularSegment) {
+  // A cylinder of radius 0.3 whose axis runs 0.1 above the face z = 0: inside the box is the
+  // circle minus a segment of height g = r - 0.1, of area r^2 acos((r - g)/r) - (r - g) sqrt(2 r g - g^2).
+  const double r = 0.3, d = 0.1;  // d: axis distance from the cutting face
+  const double g = r - d;
+  const double segment = r * r * std::acos((r - g) / r) - (r - g) * std::sqrt(2 * r * g - g * g);
+  const double expected = pi * r * r - segment;
+  const GeometricFraction f = geometric_volume_fraction(cylinder_x(0.5, d, r), unit_box());
+  EXPECT_FALSE(f.exact);
+  // Midpoint rule on 256^3 cells: the boundary cells' error averages out; 2e-3 relative is about
+  // one layer of boundary cells (perimeter x cell size / area), an upper bound.
+  EXPECT_NEAR(f.value, expected, 2e-3 * expected);
+}
+
+TEST(PhaseGeometry, AssignsPhasesAndRefusesOverlaps) {
+  Packing p;
+  p.box = unit_box();
+  p.centre = {Vec3(0.5, 0.5, 0.5), Vec3(0.5, 0.9, 0.9), Vec3(0.1, 0.1, 0.1)};
+  p.radius = {0.05, 0.05, 0.05};
+  Inclusion fibre{"fibre", 1, cylinder_x(0.5, 0.5, 0.25)};
+  Inclusion corner{"corner", 2, {}};
+  corner.shape.kind = ShapeKind::box;
+  corner.shape.box.lo = Vec3::Zero();
+  corner.shape.box.hi = Vec3::Constant(0.2);
+  const auto phase = assign_phases(p, {fibre, corner});
+  EXPECT_EQ(phase, (std::vector<std::uint8_t>{1, 0, 2}));
+
+  Inclusion ball{"ball", 2, {}};
+  ball.shape.kind = ShapeKind::sphere;
+  ball.shape.centre = Vec3(0.5, 0.5, 0.6);
+  ball.shape.radius = 0.2;
+  try {
+    assign_phases(p, {fibre, ball});
+    FAIL() << "overlap not reported";
+  } catch (const UserError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("phases.inclusions.fibre and phases.inclusions.ball overlap"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("particle 0"), std::string::npos) << msg;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,99 @@
+// Bonds between two phases take the mixing rules of METHOD.md section 3, and probes average the
+// particle stress as section 5 says. Expected values are written out from the formulas, not
+// taken from the code under test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cobeam/measure/probes.hpp"
+#include "cobeam/packing/bonding.hpp"
+
+namespace {
+
+using namespace cobeam;
+constexpr double pi = 3.14159265358979323846;
+
+Material material(const char* name, double e, double r, double nu, double cte) {
+  Material m;
+  m.name = name;
+  m.density = 1000;
+  m.youngs_modulus_micro = e;
+  m.radius_ratio = r;
+  m.poisson_ratio_micro = nu;
+  m.cte = cte;
+  return m;
+}
+
+// Two touching spheres of radii 1 mm (phase 0) and 2 mm (phase 1).
+Bonds mixed_bond(MixingRules rules) {
+  Packing p;
+  p.box.lo = Vec3::Constant(-0.01);
+  p.box.hi = Vec3::Constant(0.01);
+  p.centre = {Vec3::Zero(), Vec3(3e-3, 0, 0)};
+  p.radius = {1e-3, 2e-3};
+  ModelBuildOptions o;
+  o.gap_tolerance = 1e-9;
+  o.mixing = rules;
+  const Model m = build_model(p, {material("a", 100e9, 0.6, 0.2, 1e-5), material("b", 300e9, 0.4, 0.3, 4e-5)}, {0, 1}, o);
+  return m.bonds;
+}
+
+TEST(PhaseMixing, HarmonicStiffnessAndSeriesCteByDefault) {
+  const Bonds b = mixed_bond({});
+  ASSERT_EQ(b.size(), 1u);
+  const double e = 2 * 100e9 * 300e9 / 400e9;  // 150 GPa
+  const double a = 0.5 * (0.6 + 0.4) * 1.5e-3;  // r_mu mean x mean radius
+  const double g = e / (2 * (1 + 0.25));
+  EXPECT_DOUBLE_EQ(b.section_radius[0], a);
+  EXPECT_NEAR(b.axial_stiffness[0], e * pi * a * a / 3e-3, 1e-12 * b.axial_stiffness[0]);
+  EXPECT_NEAR(b.torsion_stiffness[0], 2 * g * 0.25 * pi * std::pow(a, 4) / 3e-3, 1e-12 * b.torsion_stiffness[0]);
+  EXPECT_NEAR(b.cte[0], (1e-3 * 1e-5 + 2e-3 * 4e-5) / 3e-3, 1e-20);  // 3e-5: radius-weighted
+}
+
+TEST(PhaseMixing, ArithmeticAndMatrixRules) {
+  const Bonds arith = mixed_bond({StiffnessMixing::arithmetic, CteMixing::arithmetic});
+  const double a = 0.5 * 1.5e-3;
+  EXPECT_NEAR(arith.axial_stiffness[0], 200e9 * pi * a * a / 3e-3, 1e-12 * arith.axial_stiffness[0]);
+  EXPECT_NEAR(arith.cte[0], 2.5e-5, 1e-20);
+  const Bonds matrix = mixed_bond({StiffnessMixing::matrix, CteMixing::matrix});
+  const double am = 0.6 * 1.5e-3;
+  EXPECT_DOUBLE_EQ(matrix.section_radius[0], am);
+  EXPECT_NEAR(matrix.axial_stiffness[0], 100e9 * pi * am * am / 3e-3, 1e-12 * matrix.axial_stiffness[0]);
+  EXPECT_NEAR(matrix.torsion_stiffness[0], 2 * (100e9 / 2.4) * 0.25 * pi * std::pow(am, 4) / 3e-3,
+              1e-12 * matrix.torsion_stiffness[0]);
+  EXPECT_EQ(matrix.cte[0], 1e-5);
+}
+
+TEST(Probes, VolumeWeightedAverageCountAndSpread) {
+  Particles p;
+  p.resize(4);
+  p.initial_position = {Vec3(0, 0, 0), Vec3(1e-3, 0, 0), Vec3(0, 2e-3, 0), Vec3(0, 0, 9e-3)};
+  p.position = p.initial_position;
+  p.radius = {1e-3, 2e-3, 1e-3, 1e-3};
+  p.alive = {1, 1, 1, 1};
+  ParticleStress s;
+  for (double tr : {3.0, 12.0, 6.0, 1000.0}) {
+    s.tensor.push_back((tr / 3) * Mat3::Identity());
+    s.first_invariant.push_back(tr);
+    s.mean.push_back(tr / 3);
+    s.von_mises.push_back(0);
+  }
+  // Particles 0-2 are within 3 mm of the origin; weights R^3 = 1, 8, 1.
+  const ProbeValue v = probe_stress(p, s, Vec3::Zero(), 3e-3);
+  EXPECT_EQ(v.particles, 3u);
+  const double mean = (3.0 + 8 * 12.0 + 6.0) / 10;
+  EXPECT_DOUBLE_EQ(v.first_invariant, mean);
+  EXPECT_DOUBLE_EQ(v.mean, mean / 3);
+  EXPECT_NEAR(v.von_mises, 0, 1e-12);
+  const double var = (std::pow(3 - mean, 2) + 8 * std::pow(12 - mean, 2) + std::pow(6 - mean, 2)) / 10;
+  EXPECT_NEAR(v.first_invariant_std, std::sqrt(var), 1e-12);
+  // A removed particle does not count.
+  p.alive[1] = 0;
+  EXPECT_DOUBLE_EQ(probe_stress(p, s, Vec3::Zero(), 3e-3).first_invariant, 4.5);
+  // An empty sphere says so.
+  const ProbeValue empty = probe_stress(p, s, Vec3(0, 0, -9e-3), 1e-3);
+  EXPECT_EQ(empty.particles, 0u);
+  EXPECT_TRUE(std::isnan(empty.first_invariant));
+}
+
+}  // namespace
