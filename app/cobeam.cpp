@@ -24,6 +24,7 @@
 #include "cobeam/packing/packing_stats.hpp"
 #include "cobeam/sim/calibration_run.hpp"
 #include "cobeam/sim/simulation.hpp"
+#include "cobeam/sim/sweep.hpp"
 
 namespace {
 
@@ -46,23 +47,28 @@ void apply_common_options(const RunArgs& a) {
   if (a.quiet) cobeam::log::set_level(cobeam::log::Level::warn);
 }
 
-int run_command(const RunArgs& a) {
-  apply_common_options(a);
-  cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, a.overrides);
+// One run of the case with these overrides into out_dir, as `run` does it; returns the summary.
+nlohmann::json simulate_case(const RunArgs& a, const std::vector<std::string>& overrides, const std::string& out_dir) {
+  cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, overrides);
   rc.settings.max_steps = a.max_steps;
   nlohmann::json calibration;
   if (rc.settings.auto_calibration.enabled())
     rc.settings.materials = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
-  const auto out = cobeam::run_simulation(rc.settings, a.out, rc.config.resolved(), calibration);
-  const auto& s = out.summary;
+  return cobeam::run_simulation(rc.settings, out_dir, rc.config.resolved(), calibration).summary;
+}
+
+int run_command(const RunArgs& a) {
+  apply_common_options(a);
+  const nlohmann::json s = simulate_case(a, a.overrides, a.out);
+  const std::string matrix = s["case"]["phases"]["default"].get<std::string>();
+  const bool composite = s["materials"].size() > 1;
   fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} steps of {:.4g} s in {:.2f} s\n",
              s["version"].get<std::string>(), s["counts"]["particles"].get<std::size_t>(),
              s["counts"]["bonds"].get<std::size_t>(), s["coordination"].get<double>(), s["steps"].get<long long>(),
              s["dt"].get<double>(), s["wall_seconds"].get<double>());
-  const auto& matrix = rc.settings.materials.front();
   fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g}{})\n", s["cte"]["x"].get<double>(),
-             s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), matrix.cte,
-             rc.settings.materials.size() > 1 ? " of the matrix, " + matrix.name : std::string());
+             s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), s["materials"][matrix]["cte"].get<double>(),
+             composite ? " of the matrix, " + matrix : std::string());
   if (s.contains("cte_axial"))
     fmt::print("composite CTE / matrix CTE: axial {:.4f}, transverse {:.4f}\n", s["cte_axial_relative"].get<double>(),
                s["cte_transverse_relative"].get<double>());
@@ -72,6 +78,33 @@ int run_command(const RunArgs& a) {
                  name, p["trace"].get<double>() * 1e-6, p["mean_stress"].get<double>() * 1e-6,
                  p["particles"].get<std::size_t>(), p["radius"].get<double>(), p["trace_std"].get<double>() * 1e-6);
   fmt::print("results in {}/ (summary.json, series.csv, particles.pvd)\n", a.out);
+  return 0;
+}
+
+int sweep_command(const RunArgs& a, const std::string& param, const std::string& values) {
+  apply_common_options(a);
+  const cobeam::SweepSettings settings{a.case_file, param, cobeam::split_sweep_values(values), a.overrides, a.out};
+  cobeam::SweepHooks hooks;
+  hooks.validate = [&](const std::vector<std::string>& overrides) {
+    (void)cobeam::io::read_run_case(a.case_file, overrides);
+  };
+  hooks.run = [&](const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
+    return simulate_case(a, overrides, dir.string());
+  };
+  const nlohmann::json record = cobeam::run_sweep(settings, hooks);
+  auto cell = [](const nlohmann::json& v) { return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : "-"; };
+  for (const auto& r : record["runs"]) {
+    const auto& x = r["results"];
+    std::string line =
+        fmt::format("run {}/{}: {} = {}: CTE (1/K) x = {}, y = {}, z = {}", r["index"].get<std::size_t>(),
+                    record["total"].get<std::size_t>(), param, r["value"].get<std::string>(), cell(x["cte_x_per_K"]),
+                    cell(x["cte_y_per_K"]), cell(x["cte_z_per_K"]));
+    if (x["cte_axial_relative"].is_number())
+      line += fmt::format("; / matrix CTE: axial {}, transverse {}", cell(x["cte_axial_relative"]),
+                          cell(x["cte_transverse_relative"]));
+    fmt::print("{}\n", line);
+  }
+  fmt::print("sweep results in {}/ (sweep.csv, sweep.json, run_*/); plot: tools/plot_sweep.py {}\n", a.out, a.out);
   return 0;
 }
 
@@ -190,6 +223,19 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--max-steps", run.max_steps, "Stop after N steps (trial or timing runs; summary.json says truncated)")
       ->check(CLI::PositiveNumber);
 
+  RunArgs sweep;
+  std::string sweep_param, sweep_values;
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a case once per value of one key: cobeam sweep CASE.toml --param KEY --values v1,v2,...");
+  add_case_options(sweep_cmd, sweep,
+                   "Output folder (created): sweep.csv, sweep.json and one run_<index>_<value>/ per value");
+  sweep_cmd->add_option("--param", sweep_param, "The case key to sweep, e.g. materials.inclusion.cte")->required();
+  sweep_cmd
+      ->add_option("--values", sweep_values, "Comma-separated values (TOML), e.g. 1e-6,1e-5; all are validated first")
+      ->required();
+  sweep_cmd->add_option("--max-steps", sweep.max_steps, "Stop each run after N steps (trial or timing runs)")
+      ->check(CLI::PositiveNumber);
+
   RunArgs cal;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "Find E_mu and r_mu for the macro E and nu of each material");
   add_case_options(cal_cmd, cal, "Output folder (created): calibration.json");
@@ -227,6 +273,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return run_command(run);
+    if (*sweep_cmd) return sweep_command(sweep, sweep_param, sweep_values);
     if (*cal_cmd) return calibrate_command(cal);
     if (*ten_cmd) return tensile_command(ten);
     if (*pack_cmd) return pack_command(pack, pack_file);

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "cobeam/io/case_reader.hpp"
@@ -57,6 +60,8 @@ ramp_to = 10.0
 ramp_time = 1.5e-4
 [output]
 progress = false
+[output.slice]
+normal = "x"
 )" + boundary;
 }
 
@@ -85,6 +90,30 @@ TEST(Composite, EqualCtesGiveZeroStressAndMatrixCteInAFreeBody) {
   EXPECT_LT(std::abs(s["probes"]["centre"]["trace"].get<double>()), 1e-6 * 52e6);
   EXPECT_LT(s["probes"]["centre"]["von_mises"].get<double>(), 1e-6 * 52e6);
   EXPECT_GT(s["probes"]["centre"]["particles"].get<int>(), 20);
+
+  // The slab: one file per VTU frame (first and last), holding exactly the particles whose initial
+  // centre is within half a thickness of x = L/2, with both phases present.
+  const fs::path slice = fs::temp_directory_path() / "cobeam_composite_free" / "slices" / "slice_000001.csv";
+  std::ifstream in(slice);
+  ASSERT_TRUE(in) << slice;
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("# slice normal x at 0.05 m", 0), 0u) << line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("id,u_m,v_m,x_m,", 0), 0u) << line;
+  const double half = 0.5 * s["slice"]["thickness"].get<double>();
+  int rows = 0, fibre = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 18u);
+    EXPECT_LT(std::abs(v[3] - 0.05), half + 1e-6);  // current x within the slab (displacements ~1e-6 m)
+    fibre += v[7] == 1 ? 1 : 0;
+    ++rows;
+  }
+  EXPECT_GT(rows, 50);
+  EXPECT_GT(fibre, 5);
 }
 
 }  // namespace

@@ -1,0 +1,149 @@
+#!/usr/bin/env python3
+"""Draws a cobeam cutting-plane slab (a slice CSV) as a stress map like the paper's Fig. 7.
+
+Each particle of the slab is a filled circle at its in-plane coordinates (u, v) with its radius to
+scale, coloured by a Zhou stress field in MPa: the first invariant tr(sigma) (default; drawn as its
+positive part max(0, tr), as the paper does), the mean stress tr(sigma)/3 or von Mises. Removed
+particles (alive = 0) are black. --outline-phases outlines the particles of every phase but the
+default one (phase 0), which shows the inclusion's boundary.
+
+Usage: tools/plot_slice.py FILE.csv [--out FILE.png] [--field first_invariant|mean|von_mises]
+                           [--positive-part | --no-positive-part] [--outline-phases] [--vmin MPA] [--vmax MPA]
+Needs python3-numpy and python3-matplotlib (Debian)."""
+import argparse
+import csv
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
+
+FIELDS = {
+    "first_invariant": ("stress_first_invariant_Pa", "tr(σ)"),
+    "mean": ("stress_mean_Pa", "tr(σ)/3"),
+    "von_mises": ("stress_von_mises_Pa", "von Mises stress"),
+}
+GEOMETRY = ("u_m", "v_m", "radius_m", "phase", "alive")
+
+
+def fail(message):
+    sys.exit(f"plot_slice.py: error: {message}")
+
+
+def read_slice(path, field_column):
+    """Returns (comment, {column: np.array}); every cell must be a number."""
+    if not os.path.isfile(path):
+        fail(f"no slice file '{path}'")
+    with open(path, newline="") as f:
+        lines = f.read().splitlines()
+    if not lines or not lines[0].startswith("# "):
+        fail(f"{path}:1: expected the comment line '# slice normal ...'")
+    if len(lines) < 2:
+        fail(f"{path}:2: expected the header line (id,u_m,v_m,...)")
+    header = next(csv.reader([lines[1]]))
+    needed = GEOMETRY + (field_column,)
+    missing = [c for c in needed if c not in header]
+    if missing:
+        fail(f"{path}:2: the header lacks {', '.join(missing)}")
+    data = {c: [] for c in header}
+    for line, row in enumerate(csv.reader(lines[2:]), start=3):
+        if not row:
+            continue  # a trailing blank line
+        if len(row) != len(header):
+            fail(f"{path}:{line}: {len(row)} cells for {len(header)} columns")
+        for c, cell in zip(header, row):
+            try:
+                data[c].append(float(cell))
+            except ValueError:
+                fail(f"{path}:{line}: column '{c}': '{cell}' is not a number")
+    if not data["u_m"]:
+        fail(f"{path}: no particles in the slab")
+    data = {c: np.array(v) for c, v in data.items()}
+    if np.any(data["radius_m"] <= 0):
+        line = 3 + int(np.argmax(data["radius_m"] <= 0))
+        fail(f"{path}:{line}: radius_m must be > 0")
+    return lines[0][2:].strip(), data
+
+
+def wrap_at_commas(text, width=70):
+    """The header comment on lines of at most `width` characters, broken after its commas."""
+    lines = [""]
+    for part in text.split(", "):
+        candidate = f"{lines[-1]}, {part}" if lines[-1] else part
+        if len(candidate) > width and lines[-1]:
+            lines[-1] += ","
+            lines.append(part)
+        else:
+            lines[-1] = candidate
+    return "\n".join(lines)
+
+
+def circles(ax, u, v, r, **style):
+    """Circles of radius r in data units (they scale with the axes, unlike scatter markers)."""
+    d = 2 * r
+    coll = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=np.column_stack([u, v]),
+                             offset_transform=ax.transData, **style)
+    ax.add_collection(coll)
+    return coll
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("slice_csv", help="slice CSV written by cobeam (first line a '# ' comment, then the header)")
+    parser.add_argument("--out", help="PNG file (default: the CSV's name with .png)")
+    parser.add_argument("--field", choices=FIELDS, default="first_invariant", help="stress field (default %(default)s)")
+    parser.add_argument("--positive-part", action=argparse.BooleanOptionalAction, default=None,
+                        help="draw max(0, value) (default: on for first_invariant, as in the paper; off otherwise)")
+    parser.add_argument("--outline-phases", action="store_true", help="outline particles of phase != 0")
+    parser.add_argument("--vmin", type=float, help="colour scale minimum (MPa)")
+    parser.add_argument("--vmax", type=float, help="colour scale maximum (MPa)")
+    args = parser.parse_args()
+
+    column, name = FIELDS[args.field]
+    positive = args.field == "first_invariant" if args.positive_part is None else args.positive_part
+    comment, d = read_slice(args.slice_csv, column)
+    value = d[column] * 1e-6  # MPa
+    if positive:
+        value = np.maximum(value, 0.0)
+    alive = d["alive"] != 0
+    u, v, r = d["u_m"], d["v_m"], d["radius_m"]
+
+    fig, ax = plt.subplots(figsize=(7, 6), constrained_layout=True)
+    # jet, as the paper's FE-style maps: its dark-blue low end stays distinct from the black of
+    # removed particles.
+    live = circles(ax, u[alive], v[alive], r[alive], cmap="jet", linewidths=0)
+    live.set_array(value[alive])
+    vmin = args.vmin if args.vmin is not None else (value[alive].min() if alive.any() else 0.0)
+    vmax = args.vmax if args.vmax is not None else (value[alive].max() if alive.any() else 1.0)
+    live.set_clim(vmin, vmax if vmax > vmin else vmin + 1e-12)
+    if (~alive).any():
+        circles(ax, u[~alive], v[~alive], r[~alive], facecolors="k", linewidths=0)
+    if args.outline_phases:
+        other = d["phase"] != 0
+        if other.any():
+            circles(ax, u[other], v[other], r[other], facecolors="none", edgecolors="0.45", linewidths=0.6)
+    # Collections do not enter autoscaling: set the limits from the circles' extent.
+    pad = 0.02 * max(np.ptp(u + r), np.ptp(v + r), r.max())
+    ax.set_xlim((u - r).min() - pad, (u + r).max() + pad)
+    ax.set_ylim((v - r).min() - pad, (v + r).max() + pad)
+    ax.set_aspect("equal")
+    axes = re.search(r"in-plane axes (\w+) (\w+)", comment)
+    ax.set_xlabel(f"{axes.group(1) if axes else 'u'} (m)")
+    ax.set_ylabel(f"{axes.group(2) if axes else 'v'} (m)")
+    label = f"positive part of {name}" if positive else name
+    fig.colorbar(live, ax=ax, label=f"{label} (MPa)")
+    removed = int((~alive).sum())
+    title = wrap_at_commas(comment) + (f"\n{removed} removed particles (black)" if removed else "")
+    ax.set_title(title, fontsize=9)
+    out = args.out or os.path.splitext(args.slice_csv)[0] + ".png"
+    fig.savefig(out, dpi=130)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
