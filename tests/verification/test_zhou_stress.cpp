@@ -1,6 +1,8 @@
 // Zhou particle stress (paper eqs. 8-9) against closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include "cobeam/measure/stress_zhou.hpp"
@@ -49,16 +51,34 @@ TEST(ZhouStress, VolumeWeightedSumIsTheBondVirial) {
     m.particles.orientation[k] = quat_from_rotation_vector(1e-3 * Vec3(u(rng), u(rng), u(rng)));
   }
   test::evaluate(m, 4.0);
-  const ParticleStress s = zhou_particle_stress(m);
-  Mat3 lhs = Mat3::Zero(), rhs = Mat3::Zero();
   const double pi = 3.14159265358979323846;
-  for (std::size_t i = 0; i < m.particles.size(); ++i)
-    lhs += (4.0 / 3.0 * pi * std::pow(m.particles.radius[i], 3) / m.packing_fraction) * s.tensor[i];
+  Mat3 rhs = Mat3::Zero();
   for (std::size_t k = 0; k < m.bonds.size(); ++k) {
     const Vec3 d = m.particles.position[m.bonds.j[k]] - m.particles.position[m.bonds.i[k]];
     rhs += sym(d * m.bonds.force_on_i[k].transpose());
   }
-  EXPECT_LT((lhs - rhs).norm(), 1e-12 * rhs.norm());
+  for (StressVolume rule : {StressVolume::sample, StressVolume::layered}) {
+    const ParticleStress s = zhou_particle_stress(m, rule);
+    const std::vector<double> phi = particle_packing_fraction(m, rule);
+    Mat3 lhs = Mat3::Zero();
+    double omega = 0;
+    for (std::size_t i = 0; i < m.particles.size(); ++i) {
+      const double v = 4.0 / 3.0 * pi * std::pow(m.particles.radius[i], 3) / phi[i];
+      lhs += v * s.tensor[i];
+      omega += v;
+    }
+    EXPECT_LT((lhs - rhs).norm(), 1e-12 * rhs.norm());
+    // The layered rule splits the box into its surface layer and bulk, each with its own phi, so
+    // the particle volumes add up to the box exactly (the sample rule: up to the one unbonded
+    // particle the model leaves out, if any).
+    if (rule == StressVolume::layered) {
+      EXPECT_NEAR(omega, m.box.volume(), 1e-12 * m.box.volume());
+    }
+  }
+  // The layer next to the walls is looser than the bulk.
+  const std::vector<double> phi = particle_packing_fraction(m, StressVolume::layered);
+  EXPECT_LT(*std::min_element(phi.begin(), phi.end()), m.packing_fraction);
+  EXPECT_GT(*std::max_element(phi.begin(), phi.end()), m.packing_fraction);
 }
 
 }  // namespace

@@ -179,6 +179,10 @@ Schema make_schema() {
             .default_value(0)
             .min(0));
   s.add(boolean("output.progress", "Progress lines on the terminal for long runs").default_value(true));
+  s.add(choice("output.stress_volume", {"layered", "sample"},
+               "Particle volume of the Zhou stress, Omega_i = V_i / phi: layered = phi of the surface layer or of the "
+               "bulk, whichever holds the particle (walls loosen the layer next to them); sample = one phi (paper eq. 9)")
+            .default_value("layered"));
   s.add(choice("output.slice.normal", {"none", "x", "y", "z"},
                "Cutting-plane slab written as slices/slice_FRAME.csv with each VTU frame (tools/plot_slice.py)")
             .default_value("none"));
@@ -478,6 +482,7 @@ RunSettings translate(const Config& c) {
       problems.add(c.where(k + "position"), k + "position", "the probe point is outside packing.box");
     s.probes.push_back({name, position, c.real(k + "radius")});
   }
+  s.stress_volume = c.string("output.stress_volume") == "sample" ? StressVolume::sample : StressVolume::layered;
   const std::string& normal = c.string("output.slice.normal");
   s.slice.enabled = normal != "none";
   s.slice.axis = normal == "y" ? 1 : normal == "z" ? 2 : 0;

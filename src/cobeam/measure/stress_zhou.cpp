@@ -1,12 +1,44 @@
 #include "cobeam/measure/stress_zhou.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cobeam/core/parallel.hpp"
 
 namespace cobeam {
 
-ParticleStress zhou_particle_stress(const Model& m) {
+namespace {
+double wall_distance(const Box& box, const Vec3& x) { return std::min((x - box.lo).minCoeff(), (box.hi - x).minCoeff()); }
+}  // namespace
+
+LayeredPackingFraction layered_packing_fraction(const Model& m) {
+  const Particles& p = m.particles;
+  LayeredPackingFraction out;
+  out.depth = 2.0 * p.mean_radius();
+  const Vec3 inner = (m.box.hi - m.box.lo).array() - 2.0 * out.depth;
+  const double bulk_region = (inner.array() > 0).all() ? inner.prod() : 0.0;
+  const double surface_region = m.box.volume() - bulk_region;
+  double bulk_solid = 0, surface_solid = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    (wall_distance(m.box, p.initial_position[i]) < out.depth ? surface_solid : bulk_solid) += std::pow(p.radius[i], 3);
+  const double to_volume = 4.0 / 3.0 * 3.14159265358979323846;
+  out.bulk = bulk_region > 0 ? to_volume * bulk_solid / bulk_region : m.packing_fraction;
+  out.surface = surface_region > 0 ? to_volume * surface_solid / surface_region : m.packing_fraction;
+  return out;
+}
+
+std::vector<double> particle_packing_fraction(const Model& m, StressVolume volume) {
+  const Particles& p = m.particles;
+  std::vector<double> phi(p.size(), m.packing_fraction);
+  if (volume == StressVolume::sample) return phi;
+  const LayeredPackingFraction layers = layered_packing_fraction(m);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    phi[i] = wall_distance(m.box, p.initial_position[i]) < layers.depth ? layers.surface : layers.bulk;
+  return phi;
+}
+
+ParticleStress zhou_particle_stress(const Model& m, StressVolume volume_rule) {
+  const std::vector<double> phi = particle_packing_fraction(m, volume_rule);
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
   const auto n_bonds = static_cast<std::ptrdiff_t>(b.size());
@@ -29,7 +61,7 @@ ParticleStress zhou_particle_stress(const Model& m) {
   for (std::ptrdiff_t i = 0; i < np; ++i) {
     Mat3 sum = Mat3::Zero();
     for (std::uint32_t e = m.incidence.offsets[i]; e < m.incidence.offsets[i + 1]; ++e) sum += dyad[m.incidence.bond[e]];
-    const double volume = 4.0 / 3.0 * pi * std::pow(p.radius[i], 3) / m.packing_fraction;  // Omega_i
+    const double volume = 4.0 / 3.0 * pi * std::pow(p.radius[i], 3) / phi[i];  // Omega_i
     const Mat3 sigma = sum / (2.0 * volume);
     const double trace = sigma.trace();
     const Mat3 dev = sigma - (trace / 3.0) * Mat3::Identity();

@@ -19,7 +19,24 @@ struct ParticleStress {
   std::vector<double> von_mises;      // sqrt(3/2 s:s), s = deviator, Pa
 };
 
+/// Which packing fraction sets Omega_i = V_i / phi. `sample`: one value for the whole sample (paper
+/// eq. 9). `layered`: the surface layer (centres within one mean diameter of a wall) and the bulk
+/// each use their own packing fraction (their particle volume over their region's volume), since
+/// walls loosen the layer next to them; sum Omega_i is still the box volume, so the virial identity
+/// sum Omega_i sigma_i = sum_bonds sym(r (x) f) holds in both.
+enum class StressVolume { sample, layered };
+
 /// Uses the model's per-bond force buffers: call after a force evaluation.
-ParticleStress zhou_particle_stress(const Model& model);
+ParticleStress zhou_particle_stress(const Model& model, StressVolume volume = StressVolume::sample);
+
+/// Packing fractions of the surface layer (centres within `depth` = one mean diameter of a wall)
+/// and of the bulk, each over its region of the box.
+struct LayeredPackingFraction {
+  double surface = 0, bulk = 0, depth = 0;
+};
+LayeredPackingFraction layered_packing_fraction(const Model& model);
+
+/// The packing fraction each particle's Omega_i uses under `volume`.
+std::vector<double> particle_packing_fraction(const Model& model, StressVolume volume);
 
 }  // namespace cobeam

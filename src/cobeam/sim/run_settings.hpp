@@ -52,6 +52,7 @@ struct RunSettings {
   std::array<FaceSettings, 6> faces;
   std::optional<double> layer_thickness;  // m; empty: one mean diameter
 
+  StressVolume stress_volume = StressVolume::layered;  // Omega_i of the Zhou stress
   std::vector<ProbeSettings> probes;
   struct SliceRequest {
     bool enabled = false;

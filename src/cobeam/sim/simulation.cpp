@@ -1,5 +1,6 @@
 #include "cobeam/sim/simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
@@ -51,8 +52,9 @@ std::vector<std::string> series_header() {
 
 class FrameWriter {
  public:
-  FrameWriter(const fs::path& out, std::optional<SliceSettings> slice)
-      : dir_(out / "vtu"), slice_dir_(out / "slices"), series_((out / "particles.pvd").string()), slice_(slice) {
+  FrameWriter(const fs::path& out, std::optional<SliceSettings> slice, StressVolume volume)
+      : dir_(out / "vtu"), slice_dir_(out / "slices"), series_((out / "particles.pvd").string()), slice_(slice),
+        volume_(volume) {
     fs::create_directories(dir_);
     if (slice_) fs::create_directories(slice_dir_);
   }
@@ -60,7 +62,7 @@ class FrameWriter {
     const Particles& p = m.particles;
     displacement_.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) displacement_[k] = p.position[k] - p.initial_position[k];
-    const ParticleStress stress = zhou_particle_stress(m);
+    const ParticleStress stress = zhou_particle_stress(m, volume_);
     if (slice_)
       write_slice_csv(slice_dir_ / fmt::format("slice_{:06d}.csv", frames_), *slice_, p, stress,
                       {step, time, temperature_change});
@@ -82,6 +84,7 @@ class FrameWriter {
   fs::path dir_, slice_dir_;
   io::PvdSeries series_;
   std::optional<SliceSettings> slice_;
+  StressVolume volume_;
   std::vector<Vec3> displacement_;
   int frames_ = 0;
   std::int64_t last_step_ = -1;
@@ -250,7 +253,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     slice = SliceSettings{true, a, s.slice.position.value_or(0.5 * (model.box.lo[a] + model.box.hi[a])),
                           s.slice.thickness.value_or(2.0 * model.particles.mean_radius())};
   }
-  FrameWriter frames(out, slice);
+  FrameWriter frames(out, slice, s.stress_volume);
   FaceMeasures faces{};
   Vec3 cte = Vec3::Zero();
   double kinetic = 0, elastic = 0;
@@ -300,8 +303,12 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     if (auto a = analytic_references(s, phases); !a.is_null()) summary["analytic"] = a;
   }
   summary["phases"] = phases;
+  summary["stress_volume"] = s.stress_volume == StressVolume::sample ? "sample" : "layered";
+  const LayeredPackingFraction zones = layered_packing_fraction(model);
+  summary["packing_fraction_layers"] = {
+      {"surface", zones.surface}, {"bulk", zones.bulk}, {"depth", zones.depth}};
   if (!s.probes.empty()) {
-    const ParticleStress stress = zhou_particle_stress(model);
+    const ParticleStress stress = zhou_particle_stress(model, s.stress_volume);
     const double diameter = 2.0 * model.particles.mean_radius();
     for (const ProbeSettings& probe : s.probes) {
       nlohmann::json j = probe_json(probe_stress(model.particles, stress, probe.position, probe.radius_diameters * diameter));
