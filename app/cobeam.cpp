@@ -62,10 +62,13 @@ int run_command(const RunArgs& a) {
   const nlohmann::json s = simulate_case(a, a.overrides, a.out);
   const std::string matrix = s["case"]["phases"]["default"].get<std::string>();
   const bool composite = s["materials"].size() > 1;
-  fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} steps of {:.4g} s in {:.2f} s\n",
-             s["version"].get<std::string>(), s["counts"]["particles"].get<std::size_t>(),
-             s["counts"]["bonds"].get<std::size_t>(), s["coordination"].get<double>(), s["steps"].get<long long>(),
-             s["dt"].get<double>(), s["wall_seconds"].get<double>());
+  const std::string loading =
+      s["solver"] == "static"
+          ? fmt::format("{} static increment{}", s["increments"].get<long long>(), s["increments"] == 1 ? "" : "s")
+          : fmt::format("{} steps of {:.4g} s", s["steps"].get<long long>(), s["dt"].get<double>());
+  fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} in {:.2f} s\n", s["version"].get<std::string>(),
+             s["counts"]["particles"].get<std::size_t>(), s["counts"]["bonds"].get<std::size_t>(),
+             s["coordination"].get<double>(), loading, s["wall_seconds"].get<double>());
   fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g}{})\n", s["cte"]["x"].get<double>(),
              s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), s["materials"][matrix]["cte"].get<double>(),
              composite ? " of the matrix, " + matrix : std::string());

@@ -29,8 +29,9 @@ for ds in frames:
     last = mesh
 # The last frame's mean x displacement on the x_max layer must match series.csv's last row.
 series = np.genfromtxt(os.path.join(run, "series.csv"), delimiter=",", names=True)
-if series["step"][-1] != summary["steps"]:
-    sys.exit(f"series.csv ends at step {series['step'][-1]}, summary says {summary['steps']}")
+last_step = summary["steps"] if summary["solver"] == "explicit" else summary["increments"]  # static: one row per increment
+if series["step"][-1] != last_step:
+    sys.exit(f"series.csv ends at step {series['step'][-1]}, summary says {last_step}")
 thickness = summary["face_layer_thickness"]
 xmax = summary["box"]["hi"][0]
 initial = last.points - last.point_data["displacement"]

@@ -52,6 +52,27 @@ TEST(SilicaExample, CteEqualsBondCteInEveryDirection) {
   EXPECT_EQ(py.exit_code, 0) << py.output;
 }
 
+// Issue 7: the same case with solver = static reaches the same equilibrium directly. The explicit
+// run ends its hold with KE/E_el ~ 1e-10, so the two CTEs agree far below the 1 % criterion;
+// measured 4e-8 relative, 1e-6 leaves a margin for the explicit run's transient remainder.
+TEST(SilicaExample, StaticSolverAgreesWithExplicitRun) {
+  const fs::path dyn = fresh_dir("silica_explicit"), stat = fresh_dir("silica_static");
+  const std::string base = std::string(COBEAM_BINARY) + " run " + kExample + " --quiet --out ";
+  const Result a = shell(base + dyn.string());
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const Result b = shell(base + stat.string() + " --set solver=static");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  const nlohmann::json e = nlohmann::json::parse(std::ifstream(dyn / "summary.json"));
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(stat / "summary.json"));
+  EXPECT_EQ(s["solver"], "static");
+  EXPECT_TRUE(s["static"]["increments"][0]["residual"].get<double>() <= 1e-6);
+  for (const char* k : {"x", "y", "z"})
+    EXPECT_NEAR(s["cte"][k].get<double>(), e["cte"][k].get<double>(), 1e-6 * e["cte"][k].get<double>()) << k;
+  const Result py = shell(std::string(COBEAM_PYTHON) + " " + COBEAM_SOURCE_DIR +
+                          "/tests/regression/check_run_output.py " + stat.string());
+  EXPECT_EQ(py.exit_code, 0) << py.output;
+}
+
 TEST(SilicaExample, InvalidCaseExitsWithCode2AndNoResult) {
   const fs::path dir = fresh_dir("invalid");
   fs::create_directories(dir);

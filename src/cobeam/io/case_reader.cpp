@@ -107,6 +107,30 @@ Schema make_schema() {
              "Averaging radius r_p (summary.json also reports 2 and 5 mean diameters)")
             .default_value(3.0)
             .positive());
+  // solver and [static]
+  s.add(choice("solver", {"explicit", "static"},
+               "explicit: velocity Verlet with damping ([dynamics]); static: the equilibrium under the final loads, "
+               "found directly ([static]; docs/theory/static_solver.md)")
+            .default_value("explicit"));
+  s.add(real("static.residual_tolerance", "",
+             "Converged when max unbalanced force (and moment / mean radius) is at most this x the mean bond force")
+            .default_value(1e-6)
+            .positive());
+  s.add(integer("static.max_newton_iterations", "", "Newton iterations at most per increment").default_value(10).range(1, 1000));
+  s.add(integer("static.max_linear_iterations", "", "Conjugate-gradient iterations at most per linear solve")
+            .default_value(5000)
+            .range(1, 10000000));
+  s.add(choice("static.preconditioner", {"multigrid", "block_jacobi"},
+               "Preconditioner of the conjugate gradients: smoothed-aggregation multigrid or 6x6 block Jacobi")
+            .default_value("multigrid"));
+  s.add(integer("static.increments", "", "Equilibria at evenly spaced load times up to static.load_time")
+            .default_value(1)
+            .range(1, 100000));
+  s.add(real_or_auto("static.load_time", "s",
+                     "Time at which the loads (temperature, prescribed displacements) are taken; \"auto\" = the end of "
+                     "the last load table")
+            .default_value("auto")
+            .non_negative());
   // [dynamics]
   s.add(real_or_auto("dynamics.dt", "s", "Time step; \"auto\" = safety_factor x critical estimate")
             .default_value("auto")
@@ -165,6 +189,9 @@ Schema make_schema() {
   s.add(real("calibration.radius_ratio_min", "", "Search interval for r_mu: lower end").default_value(0.05).positive());
   s.add(real("calibration.radius_ratio_max", "", "Search interval for r_mu: upper end").default_value(1.5).positive());
   s.add(integer("calibration.max_iterations", "", "Secant iterations at most").default_value(20).range(1, 1000));
+  s.add(choice("calibration.solver", {"static", "explicit"},
+               "How each tensile test reaches equilibrium: the static solver, or damped explicit dynamics")
+            .default_value("static"));
   s.add(real("calibration.strain", "", "Imposed strain of the virtual tensile tests").default_value(1e-4).range_open(0.0, 0.01));
   s.add(real("calibration.residual_tolerance", "",
              "Equilibrium: max unbalanced particle force / mean bond force at most this")
@@ -218,6 +245,8 @@ CalibrationOptions read_calibration_options(const Config& c, Problems& problems)
     problems.add(c.where("calibration.radius_ratio_max"), "calibration.radius_ratio_max",
                  "must exceed calibration.radius_ratio_min");
   o.max_iterations = static_cast<int>(c.integer("calibration.max_iterations"));
+  o.tensile.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
+                                                                   : SolverKind::static_equilibrium;
   o.tensile.strain = c.real("calibration.strain");
   o.tensile.residual_tolerance = c.real("calibration.residual_tolerance");
   o.tensile.max_steps = c.integer("calibration.max_steps");
@@ -413,12 +442,22 @@ RunSettings translate(const Config& c) {
   s.bonding = read_bonding(c, problems);
 
   read_phases(c, s, problems);
+  s.solver = c.string("solver") == "static" ? SolverKind::static_equilibrium : SolverKind::explicit_dynamics;
+  s.static_solver.options.residual_tolerance = c.real("static.residual_tolerance");
+  s.static_solver.options.max_newton_iterations = static_cast<int>(c.integer("static.max_newton_iterations"));
+  s.static_solver.options.max_linear_iterations = static_cast<int>(c.integer("static.max_linear_iterations"));
+  s.static_solver.options.preconditioner = c.string("static.preconditioner") == "block_jacobi"
+                                               ? StaticPreconditioner::block_jacobi
+                                               : StaticPreconditioner::multigrid;
+  s.static_solver.increments = static_cast<int>(c.integer("static.increments"));
+  if (!c.is_auto("static.load_time")) s.static_solver.load_time = c.real("static.load_time");
+
   // Dynamics.
   if (!c.is_auto("dynamics.dt")) s.dt = c.real("dynamics.dt");
   s.safety_factor = c.real("dynamics.safety_factor");
   s.allow_unstable_dt = c.boolean("dynamics.allow_unstable_dt");
   s.power_iterations = static_cast<int>(c.integer("dynamics.critical_dt_iterations"));
-  if (c.has("dynamics.steps") == c.has("dynamics.duration"))
+  if (s.solver == SolverKind::explicit_dynamics && c.has("dynamics.steps") == c.has("dynamics.duration"))
     problems.add(c.where("dynamics"), "dynamics", "give exactly one of dynamics.steps and dynamics.duration");
   if (c.has("dynamics.steps")) s.steps = c.integer("dynamics.steps");
   if (c.has("dynamics.duration")) s.duration = c.real("dynamics.duration");
@@ -534,6 +573,8 @@ TensileSettings translate_tensile(const Config& c) {
   s.bonding = read_bonding(c, problems);
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   if (default_material_exists(c, problems)) s.material = read_material(c, c.string("phases.default"), true, problems);
+  s.options.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
+                                                                   : SolverKind::static_equilibrium;
   s.options.strain = c.real("calibration.strain");
   s.options.residual_tolerance = c.real("calibration.residual_tolerance");
   s.options.max_steps = c.integer("calibration.max_steps");

@@ -17,6 +17,7 @@
 #include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
+#include "cobeam/solver/static_solver.hpp"
 
 namespace cobeam {
 
@@ -38,6 +39,13 @@ struct RunSettings {
   } auto_calibration;
   bool correct_density_for_packing_fraction = true;
   double density_scale = 1;
+
+  SolverKind solver = SolverKind::explicit_dynamics;
+  struct StaticSettings {
+    StaticOptions options;
+    int increments = 1;               // equilibria at evenly spaced load times
+    std::optional<double> load_time;  // s; empty: when every load table has reached its final value
+  } static_solver;
 
   std::optional<double> dt;       // s; empty: safety_factor x critical estimate
   double safety_factor = 0.5;

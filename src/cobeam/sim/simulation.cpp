@@ -26,6 +26,8 @@
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_source.hpp"
+#include "cobeam/physics/bond_kernel.hpp"
+#include "cobeam/solver/static_solver.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
 
@@ -91,6 +93,15 @@ class FrameWriter {
 };
 
 nlohmann::json vec_json(const Vec3& v) { return {{"x", v.x()}, {"y", v.y()}, {"z", v.z()}}; }
+
+// The time at which every load table (temperature, prescribed displacements) has reached its final,
+// held value: where a static run evaluates its loads by default.
+double final_load_time(const RunSettings& s) {
+  double end = s.temperature_change.end_time();
+  for (const FaceSettings& f : s.faces)
+    if (f.kind == FaceKind::prescribed_displacement) end = std::max(end, f.displacement.end_time());
+  return end;
+}
 
 // The axis shared by every cylinder inclusion when all are parallel to one box axis, else -1.
 int fibre_axis(const std::vector<Inclusion>& inclusions) {
@@ -214,21 +225,6 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     log::warn("{} packing particles have no bond within the gap tolerance and are left out", model.dropped_unbonded);
   if (stats.bonds == 0) throw UserError("no bonds were created: increase bonding.gap_tolerance");
 
-  // Time step.
-  const TimeStepEstimate est = estimate_critical_time_step(model, s.power_iterations);
-  double dt = s.dt.value_or(s.safety_factor * est.critical);
-  if (s.dt && *s.dt > est.critical && !s.allow_unstable_dt)
-    throw UserError(fmt::format("dynamics.dt = {:g} s exceeds the critical time step estimate {:g} s "
-                                "(2 / omega_max by power iteration); use a smaller dt, dt = \"auto\", "
-                                "or set dynamics.allow_unstable_dt = true to accept the risk",
-                                *s.dt, est.critical));
-  const std::int64_t planned = s.steps > 0 ? s.steps : static_cast<std::int64_t>(std::ceil(s.duration / dt - 1e-9));
-  const bool truncated = s.max_steps > 0 && s.max_steps < planned;
-  const std::int64_t steps = truncated ? s.max_steps : planned;
-  if (truncated) log::warn("--max-steps {}: stopping after {} of the {} planned steps", s.max_steps, steps, planned);
-  log::info("time step: {:.4g} s (critical estimate {:.4g} s, sqrt(m/k_n) {:.4g} s); {} steps, {:.4g} s simulated",
-            dt, est.critical, est.characteristic, steps, static_cast<double>(steps) * dt);
-
   // Boundary conditions.
   const double thickness = s.layer_thickness.value_or(2.0 * model.particles.mean_radius());
   const FaceLayers layers = find_face_layers(model.particles, model.box, thickness);
@@ -242,9 +238,6 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   }
   log::info("face layers (thickness {:.4g} m): {}", thickness, layer_json.dump());
 
-  VerletIntegrator integrator(model, constraints, s.damping, s.temperature_change, dt);
-  integrator.initialise();
-
   // Observers.
   io::CsvWriter series((out / "series.csv").string(), series_header());
   std::optional<SliceSettings> slice;
@@ -256,13 +249,12 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   FrameWriter frames(out, slice, s.stress_volume);
   FaceMeasures faces{};
   Vec3 cte = Vec3::Zero();
-  double kinetic = 0, elastic = 0;
+  double kinetic = 0, elastic = 0, time = 0, temperature = 0;
+  // Call with the bond loads of the current state in the particles (reactions recorded).
   auto observe = [&](std::int64_t step) {
     faces = measure_faces(model.particles, layers);
-    cte = macro_cte(faces, integrator.temperature_change());
-    kinetic = integrator.kinetic_energy();
-    elastic = integrator.elastic_energy();
-    std::vector<double> row{static_cast<double>(step), integrator.time(), integrator.temperature_change()};
+    cte = macro_cte(faces, temperature);
+    std::vector<double> row{static_cast<double>(step), time, temperature};
     for (double u : faces.mean_displacement) row.push_back(u);
     for (int f = 0; f < 6; ++f)
       row.push_back(constraints.reactions()[static_cast<std::size_t>(f)][face_axis(f)]);
@@ -271,19 +263,100 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     row.push_back(elastic);
     series.row(row);
   };
-  observe(0);
-  frames.write(model, 0, 0.0, integrator.temperature_change());
 
-  Progress progress(steps, s.progress);
+  nlohmann::json loading;  // solver-specific part of summary.json
+  std::int64_t steps = 0;
+  double loop_seconds = 0;
   const auto loop_start = std::chrono::steady_clock::now();
-  for (std::int64_t step = 1; step <= steps; ++step) {
-    integrator.step();
-    if (step % s.series_every == 0 || step == steps) observe(step);
-    if ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps)
-      if (frames.last_step() != step) frames.write(model, step, integrator.time(), integrator.temperature_change());
-    progress.update(step, integrator.time());
+  if (s.solver == SolverKind::static_equilibrium) {
+    // A sequence of equilibria at evenly spaced load times up to the end of the load tables.
+    const double end = s.static_solver.load_time.value_or(final_load_time(s));
+    const int increments = s.static_solver.increments;
+    log::info("solver: static, {} increment{} up to the loads at t = {:g} s", increments, increments > 1 ? "s" : "", end);
+    frames.write(model, 0, 0.0, s.temperature_change.value(0.0));
+    temperature = s.temperature_change.value(0.0);
+    observe(0);
+    for (int k = 1; k <= increments; ++k) {
+      time = end * k / increments;
+      temperature = s.temperature_change.value(time);
+      const StaticResult r = solve_static(model, constraints, temperature, time, s.static_solver.options);
+      compute_bond_loads(model.particles, model.bonds, {temperature, true});
+      elastic = total_bond_energy(model.bonds);
+      gather_bond_loads(model.bonds, model.incidence, model.particles);
+      constraints.record_reactions(model.particles);
+      observe(k);
+      frames.write(model, k, time, temperature);
+      log::info("increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
+                "{:.2f} s set-up, {:.2f} s solve",
+                k, increments, temperature, r.newton_iterations, r.linear_iterations, r.residual, r.moment_residual,
+                r.setup_seconds, r.solve_seconds);
+      if (!r.converged)
+        throw UserError(fmt::format("static solver: increment {} did not converge (residual {:.3g} > tolerance {:.3g} "
+                                    "after {} Newton iterations); raise static.max_newton_iterations or "
+                                    "static.max_linear_iterations, or check the constraints",
+                                    k, std::max(r.residual, r.moment_residual), s.static_solver.options.residual_tolerance,
+                                    r.newton_iterations));
+      loading["increments"].push_back({{"time", time},
+                                       {"temperature_change", temperature},
+                                       {"newton_iterations", r.newton_iterations},
+                                       {"linear_iterations", r.linear_iterations},
+                                       {"residual", r.residual},
+                                       {"moment_residual", r.moment_residual},
+                                       {"linear_residual", r.linear_residual},
+                                       {"rigid_modes", r.rigid_modes},
+                                       {"setup_seconds", r.setup_seconds},
+                                       {"solve_seconds", r.solve_seconds},
+                                       {"matrix_bytes", r.matrix_bytes},
+                                       {"preconditioner_bytes", r.preconditioner_bytes}});
+    }
+    steps = increments;
+    loading["solver"] = "static";
+    loading["residual_tolerance"] = s.static_solver.options.residual_tolerance;
+  } else {
+    // Time step.
+    const TimeStepEstimate est = estimate_critical_time_step(model, s.power_iterations);
+    double dt = s.dt.value_or(s.safety_factor * est.critical);
+    if (s.dt && *s.dt > est.critical && !s.allow_unstable_dt)
+      throw UserError(fmt::format("dynamics.dt = {:g} s exceeds the critical time step estimate {:g} s "
+                                  "(2 / omega_max by power iteration); use a smaller dt, dt = \"auto\", "
+                                  "or set dynamics.allow_unstable_dt = true to accept the risk",
+                                  *s.dt, est.critical));
+    const std::int64_t planned = s.steps > 0 ? s.steps : static_cast<std::int64_t>(std::ceil(s.duration / dt - 1e-9));
+    const bool truncated = s.max_steps > 0 && s.max_steps < planned;
+    steps = truncated ? s.max_steps : planned;
+    if (truncated) log::warn("--max-steps {}: stopping after {} of the {} planned steps", s.max_steps, steps, planned);
+    log::info("time step: {:.4g} s (critical estimate {:.4g} s, sqrt(m/k_n) {:.4g} s); {} steps, {:.4g} s simulated",
+              dt, est.critical, est.characteristic, steps, static_cast<double>(steps) * dt);
+
+
+    VerletIntegrator integrator(model, constraints, s.damping, s.temperature_change, dt);
+    integrator.initialise();
+    auto observe_dynamics = [&](std::int64_t step) {
+      time = integrator.time();
+      temperature = integrator.temperature_change();
+      kinetic = integrator.kinetic_energy();
+      elastic = integrator.elastic_energy();
+      observe(step);
+    };
+    observe_dynamics(0);
+    frames.write(model, 0, 0.0, integrator.temperature_change());
+    Progress progress(steps, s.progress);
+    for (std::int64_t step = 1; step <= steps; ++step) {
+      integrator.step();
+      if (step % s.series_every == 0 || step == steps) observe_dynamics(step);
+      if ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps)
+        if (frames.last_step() != step) frames.write(model, step, integrator.time(), integrator.temperature_change());
+      progress.update(step, integrator.time());
+    }
+    loading = {{"solver", "explicit"},
+               {"dt", dt},
+               {"dt_critical_estimate", est.critical},
+               {"dt_characteristic", est.characteristic},
+               {"dt_estimate_iterations", est.iterations},
+               {"planned_steps", planned},
+               {"truncated", truncated}};
   }
-  const double loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   nlohmann::json summary;
@@ -338,22 +411,27 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   summary["gap_tolerance"] = build.gap_tolerance;
   summary["face_layer_thickness"] = thickness;
   summary["gauge_length"] = vec_json(faces.gauge_length);
-  summary["dt"] = dt;
-  summary["dt_critical_estimate"] = est.critical;
-  summary["dt_characteristic"] = est.characteristic;
-  summary["dt_estimate_iterations"] = est.iterations;
-  summary["steps"] = steps;
-  summary["planned_steps"] = planned;
-  summary["truncated"] = truncated;
-  summary["simulated_time"] = integrator.time();
+  summary["solver"] = loading["solver"];
+  if (s.solver == SolverKind::static_equilibrium) {
+    summary["static"] = loading;
+    summary["increments"] = steps;
+  } else {
+    for (const char* key : {"dt", "dt_critical_estimate", "dt_characteristic", "dt_estimate_iterations", "planned_steps",
+                            "truncated"})
+      summary[key] = loading[key];
+    summary["steps"] = steps;
+  }
+  summary["simulated_time"] = time;
   summary["threads"] = thread_count();
   summary["wall_seconds"] = wall;
   summary["loop_seconds"] = loop_seconds;
-  summary["steps_per_second"] = loop_seconds > 0 ? static_cast<double>(steps) / loop_seconds : 0.0;
-  summary["bond_steps_per_second"] =
-      loop_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(stats.bonds) / loop_seconds : 0.0;
+  if (s.solver == SolverKind::explicit_dynamics) {
+    summary["steps_per_second"] = loop_seconds > 0 ? static_cast<double>(steps) / loop_seconds : 0.0;
+    summary["bond_steps_per_second"] =
+        loop_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(stats.bonds) / loop_seconds : 0.0;
+  }
   nlohmann::json final_state;
-  final_state["temperature_change"] = integrator.temperature_change();
+  final_state["temperature_change"] = temperature;
   final_state["kinetic_energy"] = kinetic;
   final_state["elastic_energy"] = elastic;
   for (int f = 0; f < 6; ++f) {

@@ -47,6 +47,9 @@ class Constraints {
   /// Zeroes the force and torque components the constraints block.
   void zero_blocked_loads(Particles& particles) const;
   const std::array<Vec3, 6>& reactions() const { return reactions_; }
+  /// Bit a set: translation (rotation) of particle k along (about) axis a is blocked or prescribed.
+  std::uint8_t translation_mask(std::size_t k) const { return translation_mask_[k]; }
+  std::uint8_t rotation_mask(std::size_t k) const { return rotation_mask_[k]; }
 
  private:
   std::array<FaceSettings, 6> faces_;

@@ -1,0 +1,57 @@
+#pragma once
+// Sparse matrices of 6x6 blocks (block compressed rows): one block row per particle or coarse node,
+// whose six unknowns are a translation and a (scaled) rotation. Products and transposes are
+// deterministic for any thread count: every output row is computed by one thread, in an order
+// fixed by the data.
+#include <cstdint>
+#include <vector>
+
+#include "cobeam/solver/large_page_allocator.hpp"
+#include "cobeam/solver/vector_ops.hpp"
+
+namespace cobeam {
+
+struct BlockSparseMatrix {
+  std::size_t rows = 0, cols = 0;      // in blocks
+  std::vector<std::size_t> row_start;  // rows + 1
+  std::vector<std::uint32_t> column;   // within a row in an order fixed by the data (not always sorted)
+  std::vector<Mat6, LargePageAllocator<Mat6>> block;
+
+  std::size_t blocks() const { return block.size(); }
+  std::size_t bytes() const {
+    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) + block.size() * sizeof(Mat6);
+  }
+};
+
+/// The pattern of A^T over A's own blocks (12 bytes an entry instead of 292): what a restriction
+/// P^T needs without a second copy of P.
+struct TransposedPattern {
+  std::size_t rows = 0, cols = 0;      // of A^T
+  std::vector<std::size_t> row_start;  // rows + 1
+  std::vector<std::uint32_t> column;   // sorted within each row
+  std::vector<std::size_t> source;     // index of the entry's block in A (used transposed)
+
+  std::size_t bytes() const {
+    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) +
+           source.size() * sizeof(std::size_t);
+  }
+};
+
+/// y = A x (x has 6 cols entries, y gets 6 rows entries).
+void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y);
+/// r = b - A x
+void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& r);
+/// A B
+BlockSparseMatrix multiply(const BlockSparseMatrix& a, const BlockSparseMatrix& b);
+TransposedPattern transpose_pattern(const BlockSparseMatrix& a);
+/// y = A^T x, A^T given by `t = transpose_pattern(a)`.
+void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y);
+/// A^T B
+BlockSparseMatrix multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t,
+                                      const BlockSparseMatrix& b);
+/// The inverses of the diagonal blocks (block Jacobi). Every diagonal block must be positive definite.
+std::vector<Mat6> inverse_diagonal_blocks(const BlockSparseMatrix& a);
+/// z_i = D_i x_i per block row.
+void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z);
+
+}  // namespace cobeam
