@@ -1,7 +1,9 @@
 // The quasi-static solver (solver/static_solver) against the beam law it linearises, against fully
-// relaxed explicit dynamics, and against the exact answer of free thermal expansion.
+// relaxed explicit dynamics (constrained and free bodies, and the tensile test), against the exact
+// answer of free thermal expansion; its rigid-motion handling, preconditioners and determinism.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -52,6 +54,7 @@ Residual residual_of(const Model& m, const Constraints& c) {
   double bond = 0;
   for (const Vec3& f : m.bonds.force_on_i) bond += f.norm();
   bond /= static_cast<double>(m.bonds.size());
+  const double radius = m.particles.mean_radius();
   Residual r;
   for (std::size_t k = 0; k < m.particles.size(); ++k) {
     Vec3 f = m.particles.force[k], t = m.particles.torque[k];
@@ -60,7 +63,7 @@ Residual residual_of(const Model& m, const Constraints& c) {
       if (c.rotation_mask(k) & (1u << a)) t[a] = 0;
     }
     r.force = std::max(r.force, f.norm() / bond);
-    r.moment = std::max(r.moment, t.norm() / (bond * m.particles.mean_radius()));
+    r.moment = std::max(r.moment, t.norm() / (bond * radius));
   }
   return r;
 }
@@ -342,7 +345,65 @@ TEST(StaticSolver, TensileTestGivesTheExplicitModuli) {
     EXPECT_GT(s.linear_iterations, 0);
     EXPECT_NEAR(s.youngs_modulus, e.youngs_modulus, 1e-5 * e.youngs_modulus) << "axis " << axis;
     EXPECT_NEAR(s.poisson_ratio, e.poisson_ratio, 1e-5) << "axis " << axis;
-    }
+  }
+}
+
+// A pair of particles bonded to each other and to nothing else (a packing defect) is a body of its
+// own; here it sits in the prescribed x_max layer of a tensile test, so the constraints block some
+// of its rigid motions and leave the others free. The solver must find those (its own null space)
+// or the conjugate gradients break down. With them, the pair simply follows the face, carries no
+// load, and the rest of the sample and its reactions are those of the same test without the pair
+// (measured: positions 3e-12 of the largest displacement apart, reactions 6e-13; tolerance 1e-9,
+// both solves being converged to a residual of 1e-10).
+TEST(StaticSolver, FloatingClusterIsABodyOfItsOwn) {
+  Box box;
+  box.hi = Vec3::Constant(0.02);
+  Packing packing = make_jittered_packing(box, 8, 0.05, 9);
+  ModelBuildOptions build;
+  build.gap_tolerance = 0.1 * 2 * packing.mean_radius();
+  const std::vector<Material> materials{test::test_material()};
+  const Model alone = build_model(packing, materials, std::vector<std::uint8_t>(packing.size(), 0), build);
+  const double r = packing.mean_radius();
+  for (double dy : {-r, r}) {  // outside the box, in the x_max layer
+    packing.centre.push_back(Vec3(box.hi.x() + 3 * r, 0.01 + dy, 0.01));
+    packing.radius.push_back(r);
+  }
+  const Model with_pair = build_model(packing, materials, std::vector<std::uint8_t>(packing.size(), 0), build);
+  ASSERT_EQ(with_pair.particles.size(), alone.particles.size() + 2);
+  ASSERT_EQ(with_pair.bonds.size(), alone.bonds.size() + 1);
+
+  std::array<FaceSettings, 6> faces = corner_faces();
+  faces[1].kind = FaceKind::prescribed_displacement;
+  faces[1].displacement = PiecewiseLinear::constant(2e-6);
+  StaticOptions o;
+  o.residual_tolerance = 1e-10;
+  std::vector<Model> models{alone, with_pair};
+  std::vector<Constraints> constraints;
+  std::vector<StaticResult> results;
+  for (Model& m : models) {
+    const FaceLayers layers = find_face_layers(m.particles, m.box, 2 * r);
+    constraints.emplace_back(faces, layers, m.particles.size());
+    results.push_back(solve_static(m, constraints.back(), 0.0, 0.0, o));
+    ASSERT_TRUE(results.back().converged) << "residual " << results.back().residual;
+    constraints.back().record_reactions(m.particles);
+  }
+  EXPECT_EQ(results[0].bodies, 1u);
+  EXPECT_EQ(results[0].rigid_modes, 0);
+  EXPECT_EQ(results[1].bodies, 2u);
+  // Both particles have x blocked; the pair lies along y: y and z translations, the rotation about
+  // x and the one about y (which moves them along z only) stay free.
+  EXPECT_EQ(results[1].rigid_modes, 4);
+  const Particles &a = models[0].particles, &b = models[1].particles;
+  double du = 0, size = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    du = std::max(du, (a.position[k] - b.position[k]).norm());
+    size = std::max(size, (a.position[k] - a.initial_position[k]).norm());
+  }
+  EXPECT_LT(du, 1e-9 * size);
+  for (std::size_t k = a.size(); k < b.size(); ++k)
+    EXPECT_NEAR(b.position[k].x() - b.initial_position[k].x(), 2e-6, 1e-12) << "pair particle " << k;
+  const double reaction = constraints[0].reactions()[1].x();
+  EXPECT_NEAR(constraints[1].reactions()[1].x(), reaction, 1e-9 * std::abs(reaction));
 }
 
 // Block-Jacobi and multigrid preconditioning solve the same equations (here heating with three
@@ -374,7 +435,8 @@ TEST(StaticSolver, PreconditionersAgree) {
 /// Sets the OpenMP thread count (and splits every loop, however short) for the object's lifetime.
 class ThreadCount {
  public:
-  explicit ThreadCount(int n) : previous_(omp_get_max_threads()), dynamic_(omp_get_dynamic()), min_items_(parallel_min_items()) {
+  explicit ThreadCount(int n)
+      : previous_(omp_get_max_threads()), dynamic_(omp_get_dynamic()), min_items_(parallel_min_items()) {
     omp_set_dynamic(0);
     omp_set_num_threads(n);
     set_parallel_min_items(1);
@@ -420,7 +482,7 @@ TEST(StaticSolver, BitIdenticalForOneAndTwoThreads) {
       runs.push_back(m);
       const StaticResult s = solve_static(runs.back(), c, 10.0, 0.0, o);
       ASSERT_TRUE(s.converged);
-        }
+    }
     const Particles &a = runs[0].particles, &b = runs[1].particles;
     EXPECT_TRUE(same_bits(a.position, b.position));
     EXPECT_TRUE(same_bits(a.orientation, b.orientation));

@@ -1,7 +1,9 @@
 #include "cobeam/solver/block_sparse_matrix.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cmath>
 
 #include "cobeam/core/error.hpp"
 
@@ -132,36 +134,47 @@ BlockSparseMatrix product(std::size_t rows, const std::vector<std::size_t>& row_
 
 BlockSparseMatrix multiply(const BlockSparseMatrix& a, const BlockSparseMatrix& b) {
   COBEAM_VERIFY(a.cols == b.rows, a.cols << " vs " << b.rows);
-  return product(a.rows, a.row_start, a.column, [&](std::size_t e) { return a.block[e]; }, b);
+  return product(
+      a.rows, a.row_start, a.column, [&](std::size_t e) { return a.block[e]; }, b);
 }
 
 BlockSparseMatrix multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t,
                                       const BlockSparseMatrix& b) {
   COBEAM_VERIFY(t.cols == b.rows, t.cols << " vs " << b.rows);
-  return product(t.rows, t.row_start, t.column, [&](std::size_t e) { return Mat6(a.block[t.source[e]].transpose()); }, b);
+  return product(
+      t.rows, t.row_start, t.column, [&](std::size_t e) { return Mat6(a.block[t.source[e]].transpose()); }, b);
 }
 
 std::vector<Mat6> inverse_diagonal_blocks(const BlockSparseMatrix& a) {
-  std::vector<Mat6> inv(a.rows, Mat6::Identity());
+  std::vector<Mat6> inv(a.rows, Mat6::Zero());
   const auto n = static_cast<std::ptrdiff_t>(a.rows);
-  int failed = 0;
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items()) reduction(+ : failed)
+  // The scale below which a block's eigenvalue counts as zero: 1e-12 of the largest diagonal entry.
+  double largest = 0;
+  for (std::size_t r = 0; r < a.rows; ++r)
+    for (std::size_t e = a.row_start[r]; e < a.row_start[r + 1]; ++e)
+      if (a.column[e] == r) largest = std::max(largest, a.block[e].diagonal().maxCoeff());
+  const double zero = 1e-12 * largest;
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t r = 0; r < n; ++r) {
     std::size_t diagonal = a.row_start[r + 1];
     for (std::size_t e = a.row_start[r]; e < a.row_start[r + 1]; ++e)
       if (a.column[e] == static_cast<std::uint32_t>(r)) diagonal = e;
-    if (diagonal == a.row_start[r + 1]) {
-      ++failed;
+    if (diagonal == a.row_start[r + 1]) continue;  // an empty row: nothing to invert
+    const Mat6& d = a.block[diagonal];
+    const Eigen::LLT<Mat6> llt(d);
+    if (llt.info() == Eigen::Success && llt.matrixLLT().diagonal().minCoeff() > std::sqrt(zero)) {
+      inv[static_cast<std::size_t>(r)] = llt.solve(Mat6::Identity());
       continue;
     }
-    const Eigen::LLT<Mat6> llt(a.block[diagonal]);
-    if (llt.info() != Eigen::Success) {
-      ++failed;
-      continue;
-    }
-    inv[static_cast<std::size_t>(r)] = llt.solve(Mat6::Identity());
+    // A singular block (a coarse node whose aggregate holds only a floating cluster): the
+    // pseudo-inverse, so that the smoother leaves its null directions alone.
+    const Eigen::SelfAdjointEigenSolver<Mat6> eig(0.5 * (d + d.transpose()));
+    Vec6 inverse_values = Vec6::Zero();
+    for (int k = 0; k < 6; ++k)
+      if (eig.eigenvalues()[k] > zero) inverse_values[k] = 1.0 / eig.eigenvalues()[k];
+    inv[static_cast<std::size_t>(r)] =
+        eig.eigenvectors() * inverse_values.asDiagonal() * eig.eigenvectors().transpose();
   }
-  COBEAM_VERIFY(failed == 0, failed << " diagonal blocks are missing or not positive definite");
   return inv;
 }
 
@@ -169,7 +182,8 @@ void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z) {
   z.resize(x.size());
   const auto n = static_cast<std::ptrdiff_t>(d.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t r = 0; r < n; ++r) z.segment<6>(6 * r).noalias() = d[static_cast<std::size_t>(r)] * x.segment<6>(6 * r);
+  for (std::ptrdiff_t r = 0; r < n; ++r)
+    z.segment<6>(6 * r).noalias() = d[static_cast<std::size_t>(r)] * x.segment<6>(6 * r);
 }
 
 }  // namespace cobeam

@@ -49,7 +49,8 @@ void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t,
 /// A^T B
 BlockSparseMatrix multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t,
                                       const BlockSparseMatrix& b);
-/// The inverses of the diagonal blocks (block Jacobi). Every diagonal block must be positive definite.
+/// The inverses of the diagonal blocks (block Jacobi); the pseudo-inverse of a block that is
+/// singular (eigenvalues below 1e-12 of the largest diagonal entry count as zero).
 std::vector<Mat6> inverse_diagonal_blocks(const BlockSparseMatrix& a);
 /// z_i = D_i x_i per block row.
 void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z);

@@ -48,8 +48,8 @@ Mat6 centre_shift(const Vec3& c_minus_c_prime) {
 }
 
 struct Aggregation {
-  std::vector<std::int32_t> of_node;   // aggregate of each node, -1 if the node has no free unknown
-  std::vector<std::size_t> start;      // CSR: aggregate -> nodes, in node order
+  std::vector<std::int32_t> of_node;  // aggregate of each node, -1 if the node has no free unknown
+  std::vector<std::size_t> start;     // CSR: aggregate -> nodes, in node order
   std::vector<std::uint32_t> node;
   std::size_t count() const { return start.empty() ? 0 : start.size() - 1; }
 };
@@ -251,7 +251,16 @@ SmoothedAggregation::SmoothedAggregation(const BlockSparseMatrix& fine, const st
       dense.noalias() += sigma * q * q.transpose();
     }
     coarsest_.compute(dense);
-    COBEAM_VERIFY(coarsest_.info() == Eigen::Success, "coarsest multigrid level is not positive definite");
+    if (coarsest_.info() != Eigen::Success) {
+      // Still singular: a floating cluster (a body of its own) fills an aggregate, and its motions
+      // are not those of the lattice as a whole. The pseudo-inverse leaves them alone.
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense);
+      const double zero = 1e-12 * eig.eigenvalues().cwiseAbs().maxCoeff();
+      Eigen::VectorXd inverse_values = Eigen::VectorXd::Zero(size);
+      for (Eigen::Index k = 0; k < size; ++k)
+        if (eig.eigenvalues()[k] > zero) inverse_values[k] = 1.0 / eig.eigenvalues()[k];
+      pseudo_inverse_ = eig.eigenvectors() * inverse_values.asDiagonal() * eig.eigenvectors().transpose();
+    }
     direct_coarsest_ = true;
     stats_.bytes += static_cast<std::size_t>(size * size) * sizeof(double);
   }
@@ -292,7 +301,7 @@ void SmoothedAggregation::cycle(std::size_t l, const Vector& b, Vector& x) const
   const Level& level = levels_[l];
   if (l + 1 == levels_.size()) {
     if (direct_coarsest_) {
-      x = coarsest_.solve(b);
+      x = pseudo_inverse_.size() > 0 ? Vector(pseudo_inverse_ * b) : Vector(coarsest_.solve(b));
     } else {
       smooth(level, b, x, true);
     }

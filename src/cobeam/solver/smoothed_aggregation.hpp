@@ -20,9 +20,9 @@
 namespace cobeam {
 
 struct MultigridOptions {
-  double aggregate_edge = 3.0;  // in node spacings: about 27 nodes per aggregate in the bulk
-  int smoother_degree = 2;      // Chebyshev polynomial degree, before and after the coarse correction
-  double smoothing_ratio = 20;  // the smoother targets eigenvalues of D^-1 A in [lambda_max / ratio, lambda_max]
+  double aggregate_edge = 3.0;       // in node spacings: about 27 nodes per aggregate in the bulk
+  int smoother_degree = 2;           // Chebyshev polynomial degree, before and after the coarse correction
+  double smoothing_ratio = 20;       // the smoother targets eigenvalues of D^-1 A in [lambda_max / ratio, lambda_max]
   std::size_t coarsest_nodes = 150;  // solved directly (dense Cholesky) at or below this size
   int max_levels = 12;
 };
@@ -54,8 +54,8 @@ class SmoothedAggregation {
     std::unique_ptr<BlockSparseMatrix> owned;  // coarse levels own their matrix
     std::vector<Mat6> inverse_diagonal;
     double lambda_max = 0;
-    BlockSparseMatrix prolongation;   // to this level from the next coarser one
-    TransposedPattern restriction;    // prolongation^T
+    BlockSparseMatrix prolongation;  // to this level from the next coarser one
+    TransposedPattern restriction;   // prolongation^T
     mutable Vector x, b, r, d, z, coarse_b, coarse_x;
   };
   void smooth(const Level& level, const Vector& b, Vector& x, bool zero_start) const;
@@ -64,6 +64,7 @@ class SmoothedAggregation {
   MultigridOptions options_;
   std::vector<Level> levels_;
   Eigen::LLT<Eigen::MatrixXd> coarsest_;
+  Eigen::MatrixXd pseudo_inverse_;  // used instead when the coarsest matrix is singular
   bool direct_coarsest_ = false;
   MultigridStats stats_;
 };

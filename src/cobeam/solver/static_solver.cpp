@@ -90,7 +90,8 @@ void move_particles(Particles& p, double scale, const Vector& delta) {
       const auto kk = static_cast<std::size_t>(k);
       p.position[kk] += delta.segment<3>(6 * k);
       const Vec3 theta = delta.segment<3>(6 * k + 3) / scale;
-      if (theta.squaredNorm() > 0) p.orientation[kk] = (quat_from_rotation_vector(theta) * p.orientation[kk]).normalized();
+      if (theta.squaredNorm() > 0)
+        p.orientation[kk] = (quat_from_rotation_vector(theta) * p.orientation[kk]).normalized();
     }
   });
 }
@@ -140,14 +141,15 @@ struct LinearSolve {
 
 /// The largest particle load of a (F, M / l) vector: what the residual measure takes the max of.
 double largest_load(const Vector& r) {
-  return chunked_sum(r.size() / 6, Measure{}, [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
-           Measure acc;
-           for (std::ptrdiff_t k = lo; k < hi; ++k) {
-             acc.force = std::max(acc.force, r.segment<3>(6 * k).norm());
-             acc.moment = std::max(acc.moment, r.segment<3>(6 * k + 3).norm());
-           }
-           return acc;
-         })
+  return chunked_sum(r.size() / 6, Measure{},
+                     [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+                       Measure acc;
+                       for (std::ptrdiff_t k = lo; k < hi; ++k) {
+                         acc.force = std::max(acc.force, r.segment<3>(6 * k).norm());
+                         acc.moment = std::max(acc.moment, r.segment<3>(6 * k + 3).norm());
+                       }
+                       return acc;
+                     })
       .max();
 }
 
@@ -206,8 +208,8 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   FreeMask free(n, 0);
   for (std::size_t k = 0; k < n; ++k)
     if (bonded[k])
-      free[k] = static_cast<std::uint8_t>(
-          (~constraints.translation_mask(k) & 7u) | ((~constraints.rotation_mask(k) & 7u) << 3));
+      free[k] = static_cast<std::uint8_t>((~constraints.translation_mask(k) & 7u) |
+                                          ((~constraints.rotation_mask(k) & 7u) << 3));
 
   // Loads at the entry state, then the prescribed positions. The first linear solve is about the
   // entry state with the prescribed increment as Dirichlet data, so it gives the linear answer
@@ -269,8 +271,14 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   restrict_to_free(a, free);
   // The rigid motions and the multigrid's near-null space at the same state, so that they are
   // exactly the null space of this stiffness.
-  const RigidModes modes(p, free, bonded, scale);
+  const RigidModes modes(model, free, scale);
   result.rigid_modes = modes.count();
+  result.bodies = modes.bodies();
+  if (modes.bodies() > 1)
+    log::warn(
+        "static solve: the bonds form {} separate bodies (the largest has {} of {} particles); "
+        "each keeps its own free rigid motions",
+        modes.bodies(), modes.largest_body(), n);
   const Preconditioner preconditioner(a, p, free, modes, o);
   if (lifted) p.position = std::move(enforced_position);
   result.matrix_bytes = a.bytes();

@@ -41,14 +41,15 @@ struct StaticOptions {
 
 struct StaticResult {
   bool converged = false;
-  int newton_iterations = 0;   // linear solves done
-  int linear_iterations = 0;   // conjugate-gradient iterations, all solves
-  double residual = 0;         // final max |F| over free translations / bond force scale
-  double moment_residual = 0;  // final max |M| over free rotations / (bond force scale x mean radius)
-  double linear_residual = 0;  // relative 2-norm residual reached by the last linear solve
+  int newton_iterations = 0;             // linear solves done
+  int linear_iterations = 0;             // conjugate-gradient iterations, all solves
+  double residual = 0;                   // final max |F| over free translations / bond force scale
+  double moment_residual = 0;            // final max |M| over free rotations / (bond force scale x mean radius)
+  double linear_residual = 0;            // relative 2-norm residual reached by the last linear solve
   std::vector<double> residual_history;  // max of the two measures: start state, then after each Newton step
   std::vector<int> linear_history;       // conjugate-gradient iterations of each Newton step
-  int rigid_modes = 0;                   // free rigid motions (6 for a free body)
+  int rigid_modes = 0;                   // free rigid motions, all bodies (6 for one free body)
+  std::size_t bodies = 0;                // connected components of the bond graph
   double setup_seconds = 0;              // assembly and preconditioner
   double solve_seconds = 0;              // Newton loop
   std::size_t matrix_bytes = 0;
