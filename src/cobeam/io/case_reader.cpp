@@ -236,6 +236,17 @@ std::optional<PiecewiseLinear> read_table(const Config& c, const std::string& ke
   return PiecewiseLinear(t, v);
 }
 
+// The [calibration] keys of one virtual tensile test (cobeam tensile, and each test of a calibration).
+TensileOptions read_tensile_options(const Config& c) {
+  TensileOptions o;
+  o.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
+                                                          : SolverKind::static_equilibrium;
+  o.strain = c.real("calibration.strain");
+  o.residual_tolerance = c.real("calibration.residual_tolerance");
+  o.max_steps = c.integer("calibration.max_steps");
+  return o;
+}
+
 CalibrationOptions read_calibration_options(const Config& c, Problems& problems) {
   CalibrationOptions o;
   o.poisson_tolerance = c.real("calibration.poisson_tolerance");
@@ -245,11 +256,7 @@ CalibrationOptions read_calibration_options(const Config& c, Problems& problems)
     problems.add(c.where("calibration.radius_ratio_max"), "calibration.radius_ratio_max",
                  "must exceed calibration.radius_ratio_min");
   o.max_iterations = static_cast<int>(c.integer("calibration.max_iterations"));
-  o.tensile.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
-                                                                   : SolverKind::static_equilibrium;
-  o.tensile.strain = c.real("calibration.strain");
-  o.tensile.residual_tolerance = c.real("calibration.residual_tolerance");
-  o.tensile.max_steps = c.integer("calibration.max_steps");
+  o.tensile = read_tensile_options(c);
   return o;
 }
 
@@ -573,11 +580,7 @@ TensileSettings translate_tensile(const Config& c) {
   s.bonding = read_bonding(c, problems);
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   if (default_material_exists(c, problems)) s.material = read_material(c, c.string("phases.default"), true, problems);
-  s.options.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
-                                                                   : SolverKind::static_equilibrium;
-  s.options.strain = c.real("calibration.strain");
-  s.options.residual_tolerance = c.real("calibration.residual_tolerance");
-  s.options.max_steps = c.integer("calibration.max_steps");
+  s.options = read_tensile_options(c);
   problems.throw_if_any();
   return s;
 }
