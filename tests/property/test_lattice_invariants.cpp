@@ -25,10 +25,16 @@
 #include "cobeam/solver/damping.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
+#include "support/thread_count.hpp"
 #include "support/lattice_sample.hpp"
 
 namespace cobeam {
 namespace {
+
+using test::same_bits;
+#ifdef _OPENMP
+using test::ThreadCount;
+#endif
 
 constexpr double kSide = 0.1;  // m
 
@@ -78,45 +84,6 @@ LoadScale load_scale(const Model& m) {
   return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-#ifdef _OPENMP
-/// Sets the OpenMP thread count for the lifetime of the object and restores the previous one.
-/// Also makes every loop parallel, however short, so these small samples exercise the split loops.
-class ThreadCount {
- public:
-  explicit ThreadCount(int n)
-      : previous_(omp_get_max_threads()), dynamic_(omp_get_dynamic()), min_items_(parallel_min_items()) {
-    omp_set_dynamic(0);
-    omp_set_num_threads(n);
-    set_parallel_min_items(1);
-  }
-  ~ThreadCount() {
-    omp_set_num_threads(previous_);
-    omp_set_dynamic(dynamic_);
-    set_parallel_min_items(min_items_);
-  }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-  /// Threads a parallel region actually gets now.
-  static int in_region() {
-    int n = 0;
-#pragma omp parallel
-    {
-#pragma omp single
-      n = omp_get_num_threads();
-    }
-    return n;
-  }
-
- private:
-  int previous_, dynamic_;
-  std::ptrdiff_t min_items_;
-};
-#endif
 
 // The bond kernel writes one slot per bond and the gather sums each particle's bonds in CSR order,
 // so neither depends on how the loops are split between threads. Compared: the particle forces and

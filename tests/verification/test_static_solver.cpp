@@ -19,10 +19,16 @@
 #include "cobeam/solver/static_solver.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
+#include "support/thread_count.hpp"
 #include "support/lattice_sample.hpp"
 
 namespace cobeam {
 namespace {
+
+using test::same_bits;
+#ifdef _OPENMP
+using test::ThreadCount;
+#endif
 
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
@@ -431,34 +437,6 @@ TEST(StaticSolver, PreconditionersAgree) {
   EXPECT_LT(d, 1e-8 * max_norm(ua));
 }
 
-#ifdef _OPENMP
-/// Sets the OpenMP thread count (and splits every loop, however short) for the object's lifetime.
-class ThreadCount {
- public:
-  explicit ThreadCount(int n)
-      : previous_(omp_get_max_threads()), dynamic_(omp_get_dynamic()), min_items_(parallel_min_items()) {
-    omp_set_dynamic(0);
-    omp_set_num_threads(n);
-    set_parallel_min_items(1);
-  }
-  ~ThreadCount() {
-    omp_set_num_threads(previous_);
-    omp_set_dynamic(dynamic_);
-    set_parallel_min_items(min_items_);
-  }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-
- private:
-  int previous_, dynamic_;
-  std::ptrdiff_t min_items_;
-};
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-#endif
 
 // Every loop of the solver writes disjoint slots or reduces fixed chunks in a fixed order, so the
 // answer is the same bits for 1 and 2 threads (memcmp, no tolerance), for a constrained tensile
