@@ -98,7 +98,7 @@ TEST(CaseReader, InconsistentCombinationsAreNamed) {
   EXPECT_NE(e.find("exactly one of dynamics.steps and dynamics.duration"), std::string::npos) << e;
   // A ramp with both a rate and a time.
   e = error_of(replace(kValid, "ramp_time = 5e-5", "ramp_time = 5e-5\nramp_rate = 1e5"));
-  EXPECT_NE(e.find("exactly one of ramp_rate and ramp_time"), std::string::npos) << e;
+  EXPECT_NE(e.find("exactly one of ramp_rate, ramp_time and ramp_per_step"), std::string::npos) << e;
   // A displacement face without its table.
   e = error_of(replace(kValid, "type = \"symmetric\"", "type = \"displacement\""));
   EXPECT_NE(e.find("boundary.x_min.displacement"), std::string::npos) << e;

@@ -1,5 +1,7 @@
 #include "cobeam/io/case_reader.hpp"
 
+#include "cobeam/io/damage_reader.hpp"
+
 #include <algorithm>
 #include <filesystem>
 
@@ -160,6 +162,10 @@ Schema make_schema() {
   s.add(real("temperature.ramp_to", "K", "Ramp: final temperature change, then held").optional());
   s.add(real("temperature.ramp_rate", "K/s", "Ramp: rate (give ramp_rate or ramp_time)").optional().positive());
   s.add(real("temperature.ramp_time", "s", "Ramp: duration (give ramp_rate or ramp_time)").optional().positive());
+  s.add(real("temperature.ramp_per_step", "K/step",
+             "Ramp: change per time step, as the paper's damage runs (1e-4); needs the explicit solver")
+            .optional()
+            .positive());
   s.add(real_table("temperature.table", "s, K", "Piecewise-linear dT(t): [[t0, dT0], [t1, dT1], ...], held after")
             .optional()
             .row_length(2)
@@ -206,6 +212,10 @@ Schema make_schema() {
             .default_value(0)
             .min(0));
   s.add(boolean("output.progress", "Progress lines on the terminal for long runs").default_value(true));
+  s.add(boolean("output.energy_balance",
+                "Explicit runs: keep the energy ledger (thermal work, damping, damage) in series.csv and summary.json; "
+                "always on when damage is active; costs a pass over the bonds per step while the temperature changes")
+            .default_value(false));
   s.add(choice("output.stress_volume", {"layered", "sample"},
                "Particle volume of the Zhou stress, Omega_i = V_i / phi: layered = phi of the surface layer or of the "
                "bulk, whichever holds the particle (walls loosen the layer next to them); sample = one phi (paper eq. 9)")
@@ -218,6 +228,7 @@ Schema make_schema() {
   s.add(real_or_auto("output.slice.thickness", "m", "Slab thickness; \"auto\" = one mean diameter")
             .default_value("auto")
             .positive());
+  add_damage_keys(s);
   return s;
 }
 
@@ -478,24 +489,31 @@ RunSettings translate(const Config& c) {
                  fmt::format("local damping needs beta in [0, 1), found {}", s.damping.coefficient));
 
   // Temperature.
-  const bool ramp = c.has("temperature.ramp_to") || c.has("temperature.ramp_rate") || c.has("temperature.ramp_time");
+  const int ramp_speeds = int(c.has("temperature.ramp_rate")) + int(c.has("temperature.ramp_time")) +
+                          int(c.has("temperature.ramp_per_step"));
+  const bool ramp = c.has("temperature.ramp_to") || ramp_speeds > 0;
   if (ramp && c.has("temperature.table")) {
-    problems.add(c.where("temperature.table"), "temperature", "give either a ramp (ramp_to with ramp_rate or ramp_time) or a table, not both");
+    problems.add(c.where("temperature.table"), "temperature", "give either a ramp (ramp_to with ramp_rate, ramp_time or ramp_per_step) or a table, not both");
   } else if (c.has("temperature.table")) {
     if (auto t = read_table(c, "temperature.table", problems)) s.temperature_change = *t;
   } else if (ramp) {
     if (!c.has("temperature.ramp_to")) {
       problems.add(c.where("temperature"), "temperature.ramp_to", "a ramp needs temperature.ramp_to");
-    } else if (c.has("temperature.ramp_rate") == c.has("temperature.ramp_time")) {
-      problems.add(c.where("temperature"), "temperature", "a ramp needs exactly one of ramp_rate and ramp_time");
+    } else if (ramp_speeds != 1) {
+      problems.add(c.where("temperature"), "temperature", "a ramp needs exactly one of ramp_rate, ramp_time and ramp_per_step");
+    } else if (c.real("temperature.ramp_to") == 0) {
+      problems.add(c.where("temperature.ramp_to"), "temperature.ramp_to", "a ramp to 0 K is no ramp");
+    } else if (c.has("temperature.ramp_per_step")) {
+      // The time table needs dt, known only when the run starts (dt may be "auto").
+      s.temperature_ramp_per_step = RunSettings::StepRamp{c.real("temperature.ramp_to"), c.real("temperature.ramp_per_step")};
+      if (c.string("solver") == "static")
+        problems.add(c.where("temperature.ramp_per_step"), "temperature.ramp_per_step",
+                     "a ramp per time step needs solver = \"explicit\" (use ramp_rate or ramp_time with the static solver)");
     } else {
       const double to = c.real("temperature.ramp_to");
       const double time = c.has("temperature.ramp_time") ? c.real("temperature.ramp_time")
                                                          : std::abs(to) / c.real("temperature.ramp_rate");
-      if (to == 0 || time <= 0)
-        problems.add(c.where("temperature.ramp_to"), "temperature.ramp_to", "a ramp to 0 K is no ramp");
-      else
-        s.temperature_change = PiecewiseLinear({0.0, time}, {0.0, to});
+      s.temperature_change = PiecewiseLinear({0.0, time}, {0.0, to});
     }
   }
 
@@ -540,6 +558,12 @@ RunSettings translate(const Config& c) {
   s.series_every = c.integer("output.series_every");
   s.vtu_every = c.integer("output.vtu_every");
   s.progress = c.boolean("output.progress");
+  s.energy_balance = c.boolean("output.energy_balance");
+  s.damage = read_damage(c, s.materials, problems);
+  if (s.damage.any() && s.solver == SolverKind::static_equilibrium)
+    problems.add(c.where("damage"), "damage",
+                 "damage needs solver = \"explicit\": removals, failures and softening springs change the system "
+                 "during the loading");
   problems.throw_if_any();
   return s;
 }

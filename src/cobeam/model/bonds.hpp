@@ -9,6 +9,8 @@
 
 namespace cobeam {
 
+enum BondLaw : std::uint8_t { beam_law = 0, spring_law = 1 };
+
 struct Bonds {
   std::vector<std::uint32_t> i, j;      // particle ids, i < j
   std::vector<double> rest_length;      // L0, m: centre distance at creation (stress-free)
@@ -20,6 +22,9 @@ struct Bonds {
   // Bond axes at creation, stored in each particle's body frame.
   std::vector<Vec3> axis_i, tangent_i, axis_j, tangent_j;
   std::vector<std::uint8_t> broken;  // 1 = no longer acts
+  // Which law the bond follows. Beams go through the beam kernel; DDZM interface springs
+  // (model/interface_springs.hpp) through the spring kernel, which writes the same buffers.
+  std::vector<std::uint8_t> law;  // BondLaw
 
   // Per-bond output buffers, written by the bond kernel each step.
   std::vector<Vec3> force_on_i;   // N; the force on j is its opposite

@@ -4,6 +4,7 @@
 
 #include "cobeam/model/bonds.hpp"
 #include "cobeam/model/box.hpp"
+#include "cobeam/model/interface_springs.hpp"
 #include "cobeam/model/material.hpp"
 #include "cobeam/model/particles.hpp"
 
@@ -14,6 +15,7 @@ struct Model {
   Particles particles;
   Bonds bonds;
   Incidence incidence;
+  InterfaceSprings springs;         // empty unless the run debonds with DDZM springs
   std::vector<Material> materials;  // indexed by Particles::phase
   double packing_fraction = 0;      // of the packing: sum of particle volumes / box volume
   std::size_t dropped_unbonded = 0; // packing particles left out because no bond reached them

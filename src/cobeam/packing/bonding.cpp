@@ -152,6 +152,7 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     b.axis_j.push_back(qj_inv * n0);
     b.tangent_j.push_back(qj_inv * t0);
     b.broken.push_back(0);
+    b.law.push_back(beam_law);
   }
   const std::size_t nb = b.size();
   b.force_on_i.assign(nb, Vec3::Zero());

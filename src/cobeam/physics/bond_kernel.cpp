@@ -11,6 +11,7 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change) {
   const auto n_bonds = static_cast<std::ptrdiff_t>(b.size());
 #pragma omp parallel for schedule(static) if (n_bonds >= parallel_min_items())
   for (std::ptrdiff_t k = 0; k < n_bonds; ++k) {
+    if (b.law[k] != beam_law) continue;  // the spring kernel writes these slots
     if (b.broken[k]) {
       b.force_on_i[k].setZero();
       b.moment_on_i[k].setZero();

@@ -9,6 +9,7 @@
 
 #include "cobeam/calibrate/inverse.hpp"
 #include "cobeam/core/piecewise_linear.hpp"
+#include "cobeam/damage/damage_settings.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/material.hpp"
 #include "cobeam/packing/bonding.hpp"
@@ -56,6 +57,15 @@ struct RunSettings {
   Damping damping;
 
   PiecewiseLinear temperature_change = PiecewiseLinear::constant(0.0);  // dT(t), K
+  // A ramp given per time step (temperature.ramp_per_step): turned into temperature_change once
+  // dt is known (to / per_step steps, then held).
+  struct StepRamp {
+    double to = 0;        // K
+    double per_step = 0;  // K per step, > 0
+  };
+  std::optional<StepRamp> temperature_ramp_per_step;
+
+  DamageSettings damage;
 
   std::array<FaceSettings, 6> faces;
   std::optional<double> layer_thickness;  // m; empty: one mean diameter
@@ -69,6 +79,7 @@ struct RunSettings {
     std::optional<double> thickness;   // m; empty: one mean diameter
   } slice;
 
+  bool energy_balance = false;      // explicit runs: keep the energy ledger (always on with damage)
   std::int64_t series_every = 100;  // steps between series.csv rows (and the last step)
   std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only
   bool progress = true;

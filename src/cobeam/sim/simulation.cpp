@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <numeric>
 #include <optional>
 #include <utility>
@@ -19,6 +20,9 @@
 #include "cobeam/io/atomic_file.hpp"
 #include "cobeam/io/csv_writer.hpp"
 #include "cobeam/analytic/effective_properties.hpp"
+#include "cobeam/damage/crack_analysis.hpp"
+#include "cobeam/damage/damage_process.hpp"
+#include "cobeam/damage/interface_setup.hpp"
 #include "cobeam/io/vtu_writer.hpp"
 #include "cobeam/measure/face_measure.hpp"
 #include "cobeam/measure/probes.hpp"
@@ -43,13 +47,43 @@ int thread_count() {
 #endif
 }
 
-std::vector<std::string> series_header() {
+std::vector<std::string> series_header(bool energy_ledger, bool damage) {
   std::vector<std::string> h{"step", "time_s", "temperature_change_K"};
   for (auto f : face_names) h.push_back(fmt::format("displacement_{}_m", f));
   for (auto f : face_names) h.push_back(fmt::format("reaction_{}_N", f));
   for (auto a : {"x", "y", "z"}) h.push_back(fmt::format("cte_{}_per_K", a));
   h.insert(h.end(), {"kinetic_energy_J", "elastic_energy_J"});
+  if (energy_ledger)
+    h.insert(h.end(), {"thermal_work_J", "damping_dissipation_J", "interface_dissipation_J", "breakage_energy_J",
+                       "removal_energy_J", "energy_balance_error_J"});
+  if (damage)
+    h.insert(h.end(), {"removed_particles", "orphan_particles", "removed_mass_fraction", "broken_bonds",
+                       "interface_springs_damaged", "interface_springs_broken"});
   return h;
+}
+
+// Largest damage D of the interface springs at each particle (0 without springs), for the VTU frames.
+std::vector<double> particle_interface_damage(const Model& m) {
+  std::vector<double> d(m.particles.size(), 0.0);
+  for (std::size_t q = 0; q < m.springs.size(); ++q) {
+    const std::uint32_t k = m.springs.bond[q];
+    const double value = m.bonds.broken[k] ? 1.0 : m.springs.state[q].damage;
+    d[m.bonds.i[k]] = std::max(d[m.bonds.i[k]], value);
+    d[m.bonds.j[k]] = std::max(d[m.bonds.j[k]], value);
+  }
+  return d;
+}
+
+// The axis of the first cylinder inclusion, or (without one) the box's x axis through its centre
+// with radius 0, about which the crack analysis measures.
+CylinderAxis crack_axis(const std::vector<Inclusion>& inclusions, const Box& box, bool& from_inclusion) {
+  for (const Inclusion& inc : inclusions)
+    if (inc.shape.kind == ShapeKind::cylinder) {
+      from_inclusion = true;
+      return {inc.shape.centre, inc.shape.axis.normalized(), inc.shape.radius};
+    }
+  from_inclusion = false;
+  return {0.5 * (box.lo + box.hi), Vec3::UnitX(), 0.0};
 }
 
 class FrameWriter {
@@ -65,6 +99,7 @@ class FrameWriter {
     displacement_.resize(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) displacement_[k] = p.position[k] - p.initial_position[k];
     const ParticleStress stress = zhou_particle_stress(m, volume_);
+    interface_damage_ = particle_interface_damage(m);
     if (slice_)
       write_slice_csv(slice_dir_ / fmt::format("slice_{:06d}.csv", frames_), *slice_, p, stress,
                       {step, time, temperature_change});
@@ -76,7 +111,8 @@ class FrameWriter {
          io::PointField::tensor("stress", stress.tensor), io::PointField::scalar("stress_mean", stress.mean),
          io::PointField::scalar("stress_first_invariant", stress.first_invariant),
          io::PointField::scalar("stress_von_mises", stress.von_mises), io::PointField::scalar("radius", p.radius),
-         io::PointField::uint8("phase", p.phase), io::PointField::uint8("alive", p.alive)});
+         io::PointField::uint8("phase", p.phase), io::PointField::uint8("alive", p.alive),
+         io::PointField::scalar("interface_damage", interface_damage_)});
     series_.add_frame(time, "vtu/" + name);
     last_step_ = step;
   }
@@ -88,6 +124,7 @@ class FrameWriter {
   std::optional<SliceSettings> slice_;
   StressVolume volume_;
   std::vector<Vec3> displacement_;
+  std::vector<double> interface_damage_;
   int frames_ = 0;
   std::int64_t last_step_ = -1;
 };
@@ -203,6 +240,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   // A previous result in this folder would look like this run's: remove it (and its frames) first.
   fs::remove(out / "summary.json");
   fs::remove(out / "particles.pvd");
+  fs::remove(out / "damage" / "removals.csv");
+  fs::remove(out / "damage" / "crack_analysis.json");
   for (const auto& [folder, prefix] : {std::pair{"vtu", "particles_"}, std::pair{"slices", "slice_"}})
     if (fs::is_directory(out / folder))
       for (const auto& entry : fs::directory_iterator(out / folder))
@@ -224,6 +263,25 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   if (model.dropped_unbonded > 0)
     log::warn("{} packing particles have no bond within the gap tolerance and are left out", model.dropped_unbonded);
   if (stats.bonds == 0) throw UserError("no bonds were created: increase bonding.gap_tolerance");
+  nlohmann::json interface_json;
+  if (s.damage.interface.enabled) {
+    const InterfaceSetupReport r = make_interface_springs(model, s.damage.interface, s.inclusions);
+    interface_json = {{"springs", r.springs},
+                      {"interface_area", r.interface_area},
+                      {"tributary_area", r.area_source},
+                      {"mean_area", r.mean_area},
+                      {"mean_stiffness", r.mean_stiffness},
+                      {"mean_critical_opening", r.mean_critical_opening},
+                      {"mean_peak_force", r.mean_peak_force},
+                      {"total_fracture_work", r.total_fracture_work}};
+    if (r.springs == 0)
+      log::warn("damage.interface: no bond joins two phases, so there is no interface spring");
+    else
+      log::info("interface: {} DDZM springs, mean K0 {:.4g} N/m, mean u_c {:.4g} m (peak force {:.4g} N), A_s {:.4g} m^2 "
+                "({}), work to break them all {:.4g} J",
+                r.springs, r.mean_stiffness, r.mean_critical_opening, r.mean_peak_force, r.mean_area, r.area_source,
+                r.total_fracture_work);
+  }
 
   // Boundary conditions.
   const double thickness = s.layer_thickness.value_or(2.0 * model.particles.mean_radius());
@@ -239,7 +297,11 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   log::info("face layers (thickness {:.4g} m): {}", thickness, layer_json.dump());
 
   // Observers.
-  io::CsvWriter series((out / "series.csv").string(), series_header());
+  const bool explicit_run = s.solver == SolverKind::explicit_dynamics;
+  const bool with_damage = explicit_run && s.damage.any();
+  const bool with_ledger = explicit_run && (with_damage || s.energy_balance);
+  io::CsvWriter series((out / "series.csv").string(), series_header(with_ledger, with_damage));
+  std::function<void(std::vector<double>&)> extra_columns;  // the explicit run's ledger and damage counts
   std::optional<SliceSettings> slice;
   if (s.slice.enabled) {
     const int a = s.slice.axis;
@@ -261,10 +323,14 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     for (int a = 0; a < 3; ++a) row.push_back(cte[a]);
     row.push_back(kinetic);
     row.push_back(elastic);
+    if (extra_columns) extra_columns(row);
     series.row(row);
   };
 
   nlohmann::json loading;  // solver-specific part of summary.json
+  std::optional<DamageProcess> damage;
+  EnergyLedger ledger;
+  double initial_energy = 0;
   std::int64_t steps = 0;
   double loop_seconds = 0;
   const auto loop_start = std::chrono::steady_clock::now();
@@ -329,7 +395,45 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
               dt, est.critical, est.characteristic, steps, static_cast<double>(steps) * dt);
 
 
-    VerletIntegrator integrator(model, constraints, s.damping, s.temperature_change, dt);
+    PiecewiseLinear temperature_table = s.temperature_change;
+    if (s.temperature_ramp_per_step) {
+      const RunSettings::StepRamp& r = *s.temperature_ramp_per_step;
+      const double ramp_steps = std::abs(r.to) / r.per_step;
+      temperature_table = PiecewiseLinear({0.0, ramp_steps * dt}, {0.0, r.to});
+      log::info("temperature: ramp of {:g} K per step to {:g} K, reached after {:.0f} steps ({:.4g} s), then held",
+                r.per_step, r.to, ramp_steps, ramp_steps * dt);
+      if (static_cast<double>(steps) < ramp_steps)
+        log::info("the run stops after {} steps, at dT = {:.4g} K", steps, temperature_table.value(static_cast<double>(steps) * dt));
+    }
+    VerletIntegrator integrator(model, constraints, s.damping, temperature_table, dt);
+    integrator.track_energy(with_ledger);
+    if (with_damage) {
+      damage.emplace(model, s.damage, s.stress_volume, integrator.ledger());
+      integrator.set_after_loads(
+          [&](std::int64_t step) { return damage->after_loads(step, integrator.time(), integrator.temperature_change()); });
+    }
+    DamageCounts logged{};
+    if (with_ledger || with_damage)
+      extra_columns = [&](std::vector<double>& row) {
+        if (with_ledger) {
+          const EnergyLedger& l = integrator.ledger();
+          row.insert(row.end(), {l.thermal_work, l.damping_dissipation, l.interface_dissipation, l.breakage_energy,
+                                 l.removal_energy, initial_energy + l.thermal_work - (elastic + kinetic + l.dissipated())});
+        }
+        if (with_damage) {
+          const DamageCounts c = damage->counts();
+          row.insert(row.end(), {static_cast<double>(c.removed_particles), static_cast<double>(c.orphan_particles),
+                                 c.removed_mass_fraction, static_cast<double>(c.broken_bonds),
+                                 static_cast<double>(c.springs_damaged), static_cast<double>(c.springs_broken)});
+          if (c.removed_particles != logged.removed_particles || c.broken_bonds != logged.broken_bonds ||
+              c.springs_damaged != logged.springs_damaged || c.springs_broken != logged.springs_broken)
+            log::info("damage at step {:.0f}, dT = {:.5g} K: {} particles removed ({} orphans, mass fraction {:.3g}), "
+                      "{} bonds broken, interface springs {} damaged / {} broken of {}",
+                      row[0], temperature, c.removed_particles, c.orphan_particles, c.removed_mass_fraction,
+                      c.broken_bonds, c.springs_damaged, c.springs_broken, c.springs_total);
+          logged = c;
+        }
+      };
     integrator.initialise();
     auto observe_dynamics = [&](std::int64_t step) {
       time = integrator.time();
@@ -338,6 +442,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
       elastic = integrator.elastic_energy();
       observe(step);
     };
+    initial_energy = integrator.kinetic_energy() + integrator.elastic_energy();
     observe_dynamics(0);
     frames.write(model, 0, 0.0, integrator.temperature_change());
     Progress progress(steps, s.progress);
@@ -348,6 +453,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
         if (frames.last_step() != step) frames.write(model, step, integrator.time(), integrator.temperature_change());
       progress.update(step, integrator.time());
     }
+    ledger = integrator.ledger();
+    extra_columns = nullptr;
     loading = {{"solver", "explicit"},
                {"dt", dt},
                {"dt_critical_estimate", est.critical},
@@ -376,6 +483,58 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     if (auto a = analytic_references(s, phases); !a.is_null()) summary["analytic"] = a;
   }
   summary["phases"] = phases;
+  auto optional_json = [](const auto& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+  if (with_ledger) {
+    const double balance = initial_energy + ledger.thermal_work - (elastic + kinetic + ledger.dissipated());
+    const double scale = std::max(std::abs(initial_energy + ledger.thermal_work), 1e-300);
+    summary["energy"] = {{"initial", initial_energy},
+                         {"thermal_work", ledger.thermal_work},
+                         {"elastic", elastic},
+                         {"kinetic", kinetic},
+                         {"damping_dissipation", ledger.damping_dissipation},
+                         {"interface_dissipation", ledger.interface_dissipation},
+                         {"breakage_energy", ledger.breakage_energy},
+                         {"removal_energy", ledger.removal_energy},
+                         {"balance_error", balance},
+                         {"balance_error_relative", balance / scale}};
+    log::info("energy: thermal work {:.6g} J = elastic {:.6g} + kinetic {:.6g} + damping {:.6g} + interface {:.6g} + "
+              "breakage {:.6g} + removal {:.6g} J; balance error {:.3g} J ({:.3g} relative)",
+              ledger.thermal_work, elastic, kinetic, ledger.damping_dissipation, ledger.interface_dissipation,
+              ledger.breakage_energy, ledger.removal_energy, balance, balance / scale);
+  }
+  if (with_damage) {
+    const DamageCounts c = damage->counts();
+    bool from_inclusion = false;
+    const CylinderAxis axis = crack_axis(s.inclusions, model.box, from_inclusion);
+    CrackAnalysisOptions crack_options;
+    crack_options.mean_diameter = 2.0 * model.particles.mean_radius();
+    const CrackAnalysis cracks = analyse_cracks(damage->removals(), axis, crack_options);
+    fs::create_directories(out / "damage");
+    write_removals_csv(out / "damage" / "removals.csv", damage->removals(), cracks);
+    nlohmann::json crack_json = crack_analysis_json(cracks, crack_options);
+    crack_json["interface_radius"] = axis.radius;
+    crack_json["axis_from_inclusion"] = from_inclusion;
+    io::write_json_atomically(out / "damage" / "crack_analysis.json", crack_json);
+    const double first = cracks.first_removal_interface_distance;
+    nlohmann::json d = {{"removed_particles", c.removed_particles},
+                        {"orphan_particles", c.orphan_particles},
+                        {"removed_mass_fraction", c.removed_mass_fraction},
+                        {"first_removal_interface_distance", std::isnan(first) ? nlohmann::json(nullptr) : nlohmann::json(first)},
+                        {"radial_branches", cracks.branches.size()},
+                        {"broken_bonds", c.broken_bonds},
+                        {"interface_springs_total", c.springs_total},
+                        {"interface_springs_damaged", c.springs_damaged},
+                        {"interface_springs_broken", c.springs_broken},
+                        {"full_debond_delta_T", optional_json(damage->full_debond_temperature())},
+                        {"full_debond_step", optional_json(damage->full_debond_step())},
+                        {"first_removal_delta_T", optional_json(damage->first_removal_temperature())},
+                        {"first_matrix_failure_delta_T", optional_json(damage->first_matrix_failure_temperature())},
+                        {"first_spring_damage_delta_T", optional_json(damage->first_spring_damage_temperature())},
+                        {"crack_analysis", crack_json},
+                        {"files", {"damage/removals.csv", "damage/crack_analysis.json"}}};
+    if (!interface_json.is_null()) d["interface"] = interface_json;
+    summary["damage"] = d;
+  }
   summary["stress_volume"] = s.stress_volume == StressVolume::sample ? "sample" : "layered";
   const LayeredPackingFraction zones = layered_packing_fraction(model);
   summary["packing_fraction_layers"] = {

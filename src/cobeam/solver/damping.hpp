@@ -14,6 +14,8 @@ struct Damping {
 };
 
 /// Adds the damping force and torque to Particles::force/torque, from the current velocities.
-void apply_damping(const Damping& damping, Particles& particles);
+/// With measure_power, returns the power the damping dissipates, sum of -F_damp.v - M_damp.w
+/// (W, >= 0; deterministic for any thread count); else 0.
+double apply_damping(const Damping& damping, Particles& particles, bool measure_power = false);
 
 }  // namespace cobeam

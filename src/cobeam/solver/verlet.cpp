@@ -3,6 +3,8 @@
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
+#include "cobeam/physics/spring_kernel.hpp"
+#include "cobeam/physics/thermal_work.hpp"
 
 namespace cobeam {
 
@@ -12,19 +14,30 @@ VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Dampi
   COBEAM_VERIFY(dt > 0, "dt " << dt);
 }
 
-void VerletIntegrator::compute_loads(bool with_energy) {
+void VerletIntegrator::compute_loads(bool with_energy, bool accumulate) {
   Particles& p = model_.particles;
-  compute_bond_loads(p, model_.bonds, {temperature_.value(time_), with_energy});
+  const double temperature = temperature_.value(time_);
+  compute_bond_loads(p, model_.bonds, {temperature, with_energy});
+  if (!model_.springs.empty()) {
+    const SpringPassTotals t = compute_spring_loads(p, model_.bonds, model_.springs, temperature, with_energy);
+    ledger_.interface_dissipation += t.dissipated;
+    ledger_.breakage_energy += t.released;
+  }
+  if (track_energy_ && temperature != last_temperature_)
+    ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_);
+  last_temperature_ = temperature;
   gather_bond_loads(model_.bonds, model_.incidence, p);
   constraints_.record_reactions(p);
-  apply_damping(damping_, p);
+  const double power = apply_damping(damping_, p, track_energy_ && accumulate);
+  if (accumulate) ledger_.damping_dissipation += power * dt_;
   constraints_.zero_blocked_loads(p);
 }
 
 void VerletIntegrator::initialise() {
   constraints_.enforce_positions(model_.particles, time_);
   constraints_.enforce_velocities(model_.particles, time_);
-  compute_loads(false);
+  last_temperature_ = temperature_.value(time_);
+  compute_loads(false, false);
 }
 
 void VerletIntegrator::kick() {
@@ -52,12 +65,20 @@ void VerletIntegrator::step() {
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;  // no accumulated round-off in t
   constraints_.enforce_positions(p, time_);
-  compute_loads(false);
+  compute_loads(false, true);
+  if (after_loads_ && after_loads_(steps_)) compute_loads(false, false);
   kick();
 }
 
 double VerletIntegrator::elastic_energy() {
-  compute_bond_loads(model_.particles, model_.bonds, {temperature_.value(time_), true});
+  const double temperature = temperature_.value(time_);
+  compute_bond_loads(model_.particles, model_.bonds, {temperature, true});
+  if (!model_.springs.empty()) {
+    // At the state of the last evaluation the springs change nothing; keep the books anyway.
+    const SpringPassTotals t = compute_spring_loads(model_.particles, model_.bonds, model_.springs, temperature, true);
+    ledger_.interface_dissipation += t.dissipated;
+    ledger_.breakage_energy += t.released;
+  }
   return total_bond_energy(model_.bonds);
 }
 

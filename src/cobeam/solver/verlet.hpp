@@ -5,11 +5,13 @@
 // torque-free particle. The integrator owns no physics: it calls the bond kernel, the damping and
 // the constraints in that order.
 #include <cstdint>
+#include <functional>
 
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/model/model.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
+#include "cobeam/solver/energy_ledger.hpp"
 
 namespace cobeam {
 
@@ -17,6 +19,16 @@ class VerletIntegrator {
  public:
   VerletIntegrator(Model& model, Constraints& constraints, Damping damping, PiecewiseLinear temperature_change,
                    double dt);
+
+  /// Called after the loads of every step, before the second kick. It may delete bonds or remove
+  /// particles (damage); returning true makes the integrator recompute the loads before the kick.
+  using AfterLoads = std::function<bool(std::int64_t step)>;
+  void set_after_loads(AfterLoads hook) { after_loads_ = std::move(hook); }
+  /// Accumulate the energy ledger (thermal work and damping dissipation every step; costs a pass
+  /// over the bonds when the temperature changes). Spring dissipation and breakage are always kept.
+  void track_energy(bool on) { track_energy_ = on; }
+  EnergyLedger& ledger() { return ledger_; }
+  const EnergyLedger& ledger() const { return ledger_; }
 
   /// Loads at the current state; call once before the first step.
   void initialise();
@@ -31,7 +43,8 @@ class VerletIntegrator {
   double temperature_change() const { return temperature_.value(time_); }
 
  private:
-  void compute_loads(bool with_energy);
+  // accumulate: add this evaluation's damping power x dt to the ledger (once per step).
+  void compute_loads(bool with_energy, bool accumulate);
   void kick();
 
   Model& model_;
@@ -41,6 +54,10 @@ class VerletIntegrator {
   double dt_;
   double time_ = 0;
   std::int64_t steps_ = 0;
+  AfterLoads after_loads_;
+  bool track_energy_ = false;
+  EnergyLedger ledger_;
+  double last_temperature_ = 0;  // dT of the last force evaluation
 };
 
 }  // namespace cobeam

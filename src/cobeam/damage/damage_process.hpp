@@ -1,0 +1,65 @@
+#pragma once
+// Applies the damage criteria of a run after the loads of each step (VerletIntegrator's
+// after-loads hook): RDEF particle removal, Rankine bond failure, and the removal of particles
+// left without an intact bond ("orphans", by any cause, DDZM breakage included). It keeps the log
+// of removals, the counts for series.csv and the energy taken out by deletions. Every decision is
+// made serially in particle / bond order from values computed per element, so the outcome is the
+// same for any thread count. Removed particles never come back and deleted bonds never heal.
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "cobeam/damage/crack_analysis.hpp"
+#include "cobeam/damage/damage_settings.hpp"
+#include "cobeam/measure/stress_zhou.hpp"
+#include "cobeam/model/model.hpp"
+#include "cobeam/solver/energy_ledger.hpp"
+
+namespace cobeam {
+
+struct DamageCounts {
+  std::size_t removed_particles = 0;   // criterion + orphans
+  std::size_t orphan_particles = 0;
+  double removed_mass_fraction = 0;
+  std::size_t broken_bonds = 0;        // beams deleted by Rankine (not by removals)
+  std::size_t springs_total = 0, springs_damaged = 0, springs_broken = 0;
+};
+
+class DamageProcess {
+ public:
+  DamageProcess(Model& model, const DamageSettings& settings, StressVolume volume, EnergyLedger& ledger);
+
+  /// Runs the criteria due at this step on the current loads. Returns true if bonds were deleted.
+  bool after_loads(std::int64_t step, double time, double temperature_change);
+
+  DamageCounts counts() const;
+  const std::vector<RemovedParticle>& removals() const { return removals_; }
+  /// Temperature change at the first event of each kind (empty: not happened).
+  std::optional<double> first_removal_temperature() const { return first_removal_; }
+  std::optional<double> first_matrix_failure_temperature() const { return first_matrix_failure_; }
+  std::optional<double> first_spring_damage_temperature() const { return first_spring_damage_; }
+  std::optional<double> full_debond_temperature() const { return full_debond_; }
+  std::optional<std::int64_t> full_debond_step() const { return full_debond_step_; }
+
+ private:
+  void remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress, bool orphan);
+  void remove_orphans(std::vector<std::uint32_t>& candidates, std::int64_t step, double time, double temperature);
+  bool has_intact_bond(std::uint32_t q) const;
+
+  Model& model_;
+  DamageSettings settings_;
+  EnergyLedger& ledger_;
+  std::vector<double> packing_fraction_;  // per particle, for Omega_i
+  std::vector<double> strength_;          // Rankine, per bond
+  std::vector<double> measure_;           // scratch
+  std::vector<std::uint8_t> failing_;     // scratch, per bond
+  std::vector<RemovedParticle> removals_;
+  double total_mass_ = 0, removed_mass_ = 0;
+  std::size_t broken_bonds_ = 0, orphans_ = 0;
+  double temperature_ = 0;  // at the last call
+  std::optional<double> first_removal_, first_matrix_failure_, first_spring_damage_, full_debond_;
+  std::optional<std::int64_t> full_debond_step_;
+};
+
+}  // namespace cobeam

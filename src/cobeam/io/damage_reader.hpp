@@ -1,0 +1,17 @@
+#pragma once
+// The [damage] section of a run case: its keys (added to the run schema) and their translation
+// into DamageSettings, with the cross-field checks.
+#include <vector>
+
+#include "cobeam/damage/damage_settings.hpp"
+#include "cobeam/io/case_schema.hpp"
+#include "cobeam/model/material.hpp"
+
+namespace cobeam::io {
+
+void add_damage_keys(config::Schema& schema);
+
+/// `materials` in phase order (for the Rankine strengths keyed by material name).
+DamageSettings read_damage(const config::Config& c, const std::vector<Material>& materials, config::Problems& problems);
+
+}  // namespace cobeam::io

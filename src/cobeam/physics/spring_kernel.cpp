@@ -1,0 +1,66 @@
+#include "cobeam/physics/spring_kernel.hpp"
+
+#include "cobeam/core/parallel.hpp"
+
+namespace cobeam {
+
+SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, double temperature_change,
+                                      bool with_energy) {
+  const auto n = static_cast<std::ptrdiff_t>(s.size());
+  s.step_dissipated.assign(s.size(), 0.0);
+  s.step_released.assign(s.size(), 0.0);
+  s.step_broke.assign(s.size(), 0);
+  if (with_energy && b.energy.size() != b.size()) b.energy.assign(b.size(), 0.0);
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+  for (std::ptrdiff_t q = 0; q < n; ++q) {
+    const std::uint32_t k = s.bond[q];
+    if (b.broken[k]) {
+      b.force_on_i[k].setZero();
+      b.moment_on_i[k].setZero();
+      b.moment_on_j[k].setZero();
+      if (with_energy) b.energy[k] = 0;
+      continue;
+    }
+    const std::uint32_t i = b.i[k], j = b.j[k];
+    const SpringGeometry g{p.position[j] - p.position[i], p.orientation[i] * b.axis_i[k],
+                           p.orientation[j] * b.axis_j[k], b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
+    const SpringResult r = interface_spring_update(g, s.parameters[q], s.shear, s.state[q]);
+    s.dissipated[q] += r.dissipated;
+    s.step_dissipated[q] = r.dissipated;
+    if (r.broken) {
+      b.broken[k] = 1;
+      s.step_broke[q] = 1;
+      s.step_released[q] = r.energy;
+      b.force_on_i[k].setZero();
+      b.moment_on_i[k].setZero();
+      b.moment_on_j[k].setZero();
+      if (with_energy) b.energy[k] = 0;
+      continue;
+    }
+    b.force_on_i[k] = r.force_on_i;
+    b.moment_on_i[k] = r.moment_on_i;
+    b.moment_on_j[k] = r.moment_on_j;
+    if (with_energy) b.energy[k] = r.energy;
+  }
+  SpringPassTotals t;
+  for (std::size_t q = 0; q < s.size(); ++q) {
+    t.dissipated += s.step_dissipated[q];
+    t.released += s.step_released[q];
+    t.newly_broken += s.step_broke[q];
+  }
+  return t;
+}
+
+SpringCounts count_springs(const Bonds& b, const InterfaceSprings& s) {
+  SpringCounts c;
+  c.total = s.size();
+  for (std::size_t q = 0; q < s.size(); ++q) {
+    if (b.broken[s.bond[q]])
+      ++c.broken;
+    else if (s.state[q].damage > 0)
+      ++c.damaged;
+  }
+  return c;
+}
+
+}  // namespace cobeam
