@@ -1,17 +1,20 @@
 #pragma once
-// Work done on the bonds by a change of the uniform temperature at fixed particle positions: the
-// free length of bond b grows by dL_b = L0_b alpha_b (dT_new - dT_old), and its stored energy by
-// -(T_b + k_b dL_b / 2) dL_b, T_b being its tension at the new free length (exact for a linear
-// axial law; springs use their undamaged K0 in the second-order term). This is the energy input
-// of a thermal load in the energy balance.
+// Work done on the system by a change of the uniform temperature between two force evaluations
+// of velocity Verlet. The free length of bond b grows by dL_b = L0_b alpha_b (dT_new - dT_old):
+//  - at the fixed new positions its stored energy grows by -(T_b + k_b dL_b / 2) dL_b, T_b being
+//    its tension at the new free length (exact for a linear axial law);
+//  - the changed force, k_b dL_b along the bond, also acts in the half kick that ends the step,
+//    which adds (dt/2) k_b dL_b (v_j - v_i).n with the mid-step velocities the particles have when
+//    the loads are evaluated. Without this term the ledger errs at first order in dt (tested).
+// Springs use their undamaged K0 for k_b (their share of the work is small).
 #include "cobeam/model/bonds.hpp"
 #include "cobeam/model/particles.hpp"
 
 namespace cobeam {
 
-/// Call after the bond (and spring) kernels have filled the buffers at dT_new. Deterministic for
-/// any thread count.
+/// Call after the bond (and spring) kernels have filled the buffers at dT_new, with the velocities
+/// of that moment; dt = 0 leaves out the kick term. Deterministic for any thread count.
 double thermal_work(const Particles& particles, const Bonds& bonds, double temperature_change_new,
-                    double temperature_change_old);
+                    double temperature_change_old, double dt);
 
 }  // namespace cobeam

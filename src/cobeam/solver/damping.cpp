@@ -6,34 +6,41 @@
 namespace cobeam {
 namespace {
 
-// F_k <- F_k - beta |F_k| sign(v_k), per component; returns the power the damping takes out.
-inline double local_damp(Vec3& f, const Vec3& v, double beta) {
-  double power = 0;
+// F_k <- F_k - beta |F_k| sign(v_k), per component.
+inline void local_damp(Vec3& f, const Vec3& v, double beta) {
   for (int a = 0; a < 3; ++a) {
     const double s = v[a] > 0 ? 1.0 : (v[a] < 0 ? -1.0 : 0.0);
-    const double df = beta * std::abs(f[a]) * s;
-    f[a] -= df;
-    power += df * v[a];
+    f[a] -= beta * std::abs(f[a]) * s;
   }
-  return power;
 }
 
-// Damping of particle k; returns the power it dissipates (>= 0).
-inline double damp_particle(const Damping& damping, Particles& p, std::ptrdiff_t k) {
+inline void damp_particle(const Damping& damping, Particles& p, std::ptrdiff_t k) {
   const double c = damping.coefficient;
-  if (damping.kind == DampingKind::local)
-    return local_damp(p.force[k], p.velocity[k], c) + local_damp(p.torque[k], p.angular_velocity[k], c);
-  p.force[k] -= (c * p.mass[k]) * p.velocity[k];
-  p.torque[k] -= (c * p.inertia[k]) * p.angular_velocity[k];
-  return c * (p.mass[k] * p.velocity[k].squaredNorm() + p.inertia[k] * p.angular_velocity[k].squaredNorm());
+  if (damping.kind == DampingKind::local) {
+    local_damp(p.force[k], p.velocity[k], c);
+    local_damp(p.torque[k], p.angular_velocity[k], c);
+  } else {
+    p.force[k] -= (c * p.mass[k]) * p.velocity[k];
+    p.torque[k] -= (c * p.inertia[k]) * p.angular_velocity[k];
+  }
+}
+
+// Damps particle k and returns the energy its damping forces take out over the step's kicks.
+inline double damp_particle_energy(const Damping& damping, Particles& p, std::ptrdiff_t k, double dt) {
+  const Vec3 f0 = p.force[k], m0 = p.torque[k];
+  damp_particle(damping, p, k);
+  const Vec3 v_end = p.velocity[k] + (0.5 * dt / p.mass[k]) * p.force[k];
+  const Vec3 w_end = p.angular_velocity[k] + (0.5 * dt / p.inertia[k]) * p.torque[k];
+  return -dt * ((p.force[k] - f0).dot(v_end) + (p.torque[k] - m0).dot(w_end));
 }
 
 }  // namespace
 
-double apply_damping(const Damping& damping, Particles& p, bool measure_power) {
+double apply_damping(const Damping& damping, Particles& p, double ledger_dt) {
   if (damping.kind == DampingKind::none || damping.coefficient == 0) return 0.0;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
-  if (measure_power) return deterministic_sum(n, [&](std::ptrdiff_t k) { return damp_particle(damping, p, k); });
+  if (ledger_dt > 0)
+    return deterministic_sum(n, [&](std::ptrdiff_t k) { return damp_particle_energy(damping, p, k, ledger_dt); });
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t k = 0; k < n; ++k) damp_particle(damping, p, k);
   return 0.0;

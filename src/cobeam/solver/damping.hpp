@@ -14,8 +14,10 @@ struct Damping {
 };
 
 /// Adds the damping force and torque to Particles::force/torque, from the current velocities.
-/// With measure_power, returns the power the damping dissipates, sum of -F_damp.v - M_damp.w
-/// (W, >= 0; deterministic for any thread count); else 0.
-double apply_damping(const Damping& damping, Particles& particles, bool measure_power = false);
+/// With ledger_dt > 0, returns the energy (J) the damping forces take out over the two half kicks
+/// of velocity Verlet that use them: -dt F_damp.(v + dt F / (2 m)) (and the same for rotations),
+/// v being the mid-step velocity at the force evaluation and F the damped total force; exact for
+/// those kicks when no constraint acts on the particle. Deterministic for any thread count.
+double apply_damping(const Damping& damping, Particles& particles, double ledger_dt = 0);
 
 }  // namespace cobeam

@@ -24,12 +24,11 @@ void VerletIntegrator::compute_loads(bool with_energy, bool accumulate) {
     ledger_.breakage_energy += t.released;
   }
   if (track_energy_ && temperature != last_temperature_)
-    ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_);
+    ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_, dt_);
   last_temperature_ = temperature;
   gather_bond_loads(model_.bonds, model_.incidence, p);
   constraints_.record_reactions(p);
-  const double power = apply_damping(damping_, p, track_energy_ && accumulate);
-  if (accumulate) ledger_.damping_dissipation += power * dt_;
+  ledger_.damping_dissipation += apply_damping(damping_, p, track_energy_ && accumulate ? dt_ : 0.0);
   constraints_.zero_blocked_loads(p);
 }
 

@@ -1,0 +1,237 @@
+// The damage models in a running system: RDEF removes exactly the particles over the limit (the
+// criterion's trace checked against the full Zhou tensor) with all their bonds; removed particles
+// never come back and deleted bonds never heal; results are the same bits for 1 and 2 threads
+// with every damage mode active; and the energy ledger balances.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "cobeam/damage/damage_process.hpp"
+#include "cobeam/damage/interface_setup.hpp"
+#include "cobeam/measure/stress_zhou.hpp"
+#include "cobeam/packing/phase_geometry.hpp"
+#include "cobeam/physics/bond_energy.hpp"
+#include "cobeam/solver/verlet.hpp"
+#include "support/lattice_sample.hpp"
+#include "support/thread_count.hpp"
+
+namespace cobeam {
+namespace {
+
+// A jittered cube, side 1e-2 m, with a spherical inclusion of a material that expands 3x more
+// (so heating loads the interface and the matrix hoop direction) and is a little softer.
+struct Composite {
+  Model model;
+  std::vector<Inclusion> inclusions;
+};
+
+Composite composite_cube(int sites = 9) {
+  Box box;
+  box.hi = Vec3::Constant(1e-2);
+  const Packing p = make_jittered_packing(box, sites, 0.05, 7);
+  Material matrix = test::test_material();
+  matrix.name = "matrix";
+  Material inclusion = matrix;
+  inclusion.name = "inclusion";
+  inclusion.cte = 3 * matrix.cte;
+  inclusion.youngs_modulus_micro = 0.5 * matrix.youngs_modulus_micro;
+  Inclusion sphere;
+  sphere.name = "ball";
+  sphere.phase = 1;
+  sphere.shape.kind = ShapeKind::sphere;
+  sphere.shape.centre = Vec3::Constant(5e-3);
+  sphere.shape.radius = 2.5e-3;
+  ModelBuildOptions o;
+  o.gap_tolerance = 0.1 * 2.0 * p.mean_radius();
+  Composite c{build_model(p, {matrix, inclusion}, assign_phases(p, {sphere}), o), {sphere}};
+  return c;
+}
+
+// Random particle displacements of 1 % of a radius: a stress field with both signs everywhere.
+void shake(Model& m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t k = 0; k < m.particles.size(); ++k)
+    m.particles.position[k] += 0.01 * m.particles.radius[k] * Vec3(u(rng), u(rng), u(rng));
+}
+
+TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
+  Composite c = composite_cube();
+  Model& m = c.model;
+  shake(m, 11);
+  test::evaluate(m);
+  const ParticleStress zhou = zhou_particle_stress(m, StressVolume::sample);
+  std::vector<double> sorted = zhou.first_invariant;
+  std::sort(sorted.begin(), sorted.end());
+  // The top tenth fails; the limit lies halfway between two particles' values, so round-off in
+  // the two summations cannot move a particle across it.
+  const std::size_t cut = sorted.size() * 9 / 10;
+  const double limit = 0.5 * (sorted[cut] + sorted[cut + 1]);
+  DamageSettings settings;
+  settings.removal.enabled = true;
+  settings.removal.limit = limit;
+  EnergyLedger ledger;
+  DamageProcess damage(m, settings, StressVolume::sample, ledger);
+  const std::vector<std::uint8_t> bonds_before = m.bonds.broken;
+  EXPECT_TRUE(damage.after_loads(1, 0.0, 0.0));
+
+  std::vector<std::uint8_t> over(m.particles.size(), 0);
+  std::size_t n_over = 0;
+  for (std::size_t q = 0; q < m.particles.size(); ++q) {
+    // The criterion's trace agrees with the full tensor's (same formula, independent code).
+    over[q] = zhou.first_invariant[q] > limit;
+    n_over += over[q];
+  }
+  ASSERT_GT(n_over, 10u);
+  std::size_t orphans = 0;
+  for (const RemovedParticle& r : damage.removals()) {
+    if (r.orphan) {
+      ++orphans;
+      EXPECT_FALSE(over[r.id]);
+    } else {
+      EXPECT_TRUE(over[r.id]) << "particle " << r.id << " removed below the limit";
+      EXPECT_NEAR(r.stress, zhou.first_invariant[r.id], 1e-9 * std::abs(limit));
+    }
+  }
+  EXPECT_EQ(damage.removals().size() - orphans, n_over);
+  for (std::size_t q = 0; q < m.particles.size(); ++q) {
+    if (over[q]) EXPECT_EQ(m.particles.alive[q], 0) << q;
+  }
+  // Bonds: broken exactly when one end is removed.
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    const bool touches_removed = !m.particles.alive[m.bonds.i[k]] || !m.particles.alive[m.bonds.j[k]];
+    EXPECT_EQ(m.bonds.broken[k] != 0, touches_removed || bonds_before[k]) << "bond " << k;
+  }
+  // Every remaining live particle keeps a bond; every orphan has none.
+  for (std::size_t q = 0; q < m.particles.size(); ++q) {
+    bool intact = false;
+    for (std::uint32_t e = m.incidence.offsets[q]; e < m.incidence.offsets[q + 1]; ++e)
+      intact = intact || !m.bonds.broken[m.incidence.bond[e]];
+    if (m.particles.alive[q]) EXPECT_TRUE(intact) << q;
+  }
+  EXPECT_GT(ledger.removal_energy, 0.0);
+}
+
+// Heating a free composite with RDEF, Rankine failure of the matrix beams and DDZM springs at
+// the interface, all at low thresholds so that every mode acts within a few hundred steps.
+struct DamageRun {
+  std::vector<Vec3> position;
+  std::vector<std::uint8_t> alive, broken;
+  std::vector<RemovedParticle> removals;
+  EnergyLedger ledger;
+  double elastic = 0, kinetic = 0, initial = 0;
+  std::size_t springs_damaged = 0, springs_broken = 0, bonds_broken = 0;
+};
+
+DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ramp_to = 400.0, bool with_damage = true,
+                     double dt = 2e-8) {
+  Composite c = composite_cube();
+  Model& m = c.model;
+  DamageSettings settings;
+  if (with_damage) {
+  settings.removal.enabled = true;
+  settings.removal.limit = 2.0e8;
+  settings.rankine.enabled = true;
+  settings.rankine.strength_within = {4.0e8, std::nullopt};
+  settings.interface.enabled = true;
+  settings.interface.strength = 5.0e7;
+  settings.interface.area = InterfaceSpringSettings::Area::beam;
+  make_interface_springs(m, settings.interface, c.inclusions);
+  }
+  Constraints free_body({}, FaceLayers{}, m.particles.size());
+  VerletIntegrator integrator(m, free_body, damping, PiecewiseLinear({0.0, steps * dt}, {0.0, ramp_to}), dt);
+  integrator.track_energy(true);
+  DamageProcess damage(m, settings, StressVolume::sample, integrator.ledger());
+  integrator.set_after_loads(
+      [&](std::int64_t step) { return damage.after_loads(step, integrator.time(), integrator.temperature_change()); });
+  integrator.initialise();
+  DamageRun r;
+  r.initial = integrator.kinetic_energy() + integrator.elastic_energy();
+  std::vector<std::uint8_t> alive = m.particles.alive, broken = m.bonds.broken;
+  for (int s = 0; s < steps; ++s) {
+    integrator.step();
+    if (check_monotonic) {
+      for (std::size_t q = 0; q < alive.size(); ++q) EXPECT_LE(m.particles.alive[q], alive[q]) << "particle came back";
+      for (std::size_t k = 0; k < broken.size(); ++k) EXPECT_GE(m.bonds.broken[k], broken[k]) << "bond healed";
+      alive = m.particles.alive;
+      broken = m.bonds.broken;
+    }
+  }
+  r.elastic = integrator.elastic_energy();
+  r.kinetic = integrator.kinetic_energy();
+  r.position = m.particles.position;
+  r.alive = m.particles.alive;
+  r.broken = m.bonds.broken;
+  r.removals = damage.removals();
+  r.ledger = integrator.ledger();
+  const DamageCounts counts = damage.counts();
+  r.springs_damaged = counts.springs_damaged;
+  r.springs_broken = counts.springs_broken;
+  r.bonds_broken = counts.broken_bonds;
+  return r;
+}
+
+TEST(Damage, RemovedParticlesNeverComeBackAndBrokenBondsNeverHeal) {
+  const DamageRun r = run_damage(600, {DampingKind::local, 0.3}, true);
+  // Every mode must have acted for the test to mean something.
+  EXPECT_GT(r.removals.size(), 0u);
+  EXPECT_GT(r.bonds_broken, 0u);
+  EXPECT_GT(r.springs_damaged + r.springs_broken, 0u);
+}
+
+// The ledger: initial + thermal work = elastic + kinetic + damping + interface + breakage + removal.
+// Tolerances, from what the discretisation leaves (measured: 2e-6, 6e-5, 8e-3):
+//  - undamped, no damage: only Verlet's bounded shadow-energy fluctuation, ~(omega dt)^2 of the
+//    kinetic energy, which is 3 % of the total here: 1e-5;
+//  - local damping: its force switches sign with the velocity within a step: 3e-4;
+//  - damage: a deletion after the loads leaves the first half kick of that step with the old
+//    forces, and the spring dissipation uses a one-sided rule, both first order in dt: 1.5e-2 at
+//    dt = 2e-8 s, and at dt / 4 at most 0.35 of that (first order gives 0.25).
+TEST(Damage, EnergyBalance) {
+  auto relative_error = [](const DamageRun& r) {
+    const EnergyLedger& l = r.ledger;
+    return (r.initial + l.thermal_work - (r.elastic + r.kinetic + l.dissipated())) / l.thermal_work;
+  };
+  const Damping none{DampingKind::none, 0.0}, local{DampingKind::local, 0.3};
+  EXPECT_LT(std::abs(relative_error(run_damage(600, none, false, 400.0, false))), 1e-5);
+  EXPECT_LT(std::abs(relative_error(run_damage(600, local, false, 400.0, false))), 3e-4);
+  for (const Damping& damping : {none, local}) {
+    const DamageRun coarse = run_damage(600, damping, false, 400.0, true, 2e-8);
+    const DamageRun fine = run_damage(2400, damping, false, 400.0, true, 0.5e-8);
+    ASSERT_GT(coarse.removals.size(), 0u);
+    EXPECT_GT(coarse.ledger.interface_dissipation, 0.0);
+    EXPECT_GT(coarse.ledger.breakage_energy, 0.0);
+    const double e_coarse = std::abs(relative_error(coarse)), e_fine = std::abs(relative_error(fine));
+    EXPECT_LT(e_coarse, 1.5e-2) << "damping kind " << int(damping.kind);
+    EXPECT_LT(e_fine, 0.35 * e_coarse) << "damping kind " << int(damping.kind);
+  }
+}
+
+#ifdef _OPENMP
+TEST(Damage, SameBitsForOneAndTwoThreadsWithEveryModeActive) {
+  DamageRun one, two;
+  {
+    test::ThreadCount t(1);
+    one = run_damage(400, {DampingKind::local, 0.3}, false);
+  }
+  {
+    test::ThreadCount t(2);
+    two = run_damage(400, {DampingKind::local, 0.3}, false);
+  }
+  ASSERT_GT(one.removals.size(), 0u);
+  EXPECT_TRUE(test::same_bits(one.position, two.position));
+  EXPECT_TRUE(test::same_bits(one.alive, two.alive));
+  EXPECT_TRUE(test::same_bits(one.broken, two.broken));
+  ASSERT_EQ(one.removals.size(), two.removals.size());
+  for (std::size_t k = 0; k < one.removals.size(); ++k) {
+    EXPECT_EQ(one.removals[k].id, two.removals[k].id);
+    EXPECT_EQ(one.removals[k].step, two.removals[k].step);
+  }
+  EXPECT_EQ(one.ledger.thermal_work, two.ledger.thermal_work);
+  EXPECT_EQ(one.ledger.damping_dissipation, two.ledger.damping_dissipation);
+}
+#endif
+
+}  // namespace
+}  // namespace cobeam
