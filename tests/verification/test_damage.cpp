@@ -96,7 +96,9 @@ TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
   }
   EXPECT_EQ(damage.removals().size() - orphans, n_over);
   for (std::size_t q = 0; q < m.particles.size(); ++q) {
-    if (over[q]) EXPECT_EQ(m.particles.alive[q], 0) << q;
+    if (over[q]) {
+      EXPECT_EQ(m.particles.alive[q], 0) << q;
+    }
   }
   // Bonds: broken exactly when one end is removed.
   for (std::size_t k = 0; k < m.bonds.size(); ++k) {
@@ -108,7 +110,9 @@ TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
     bool intact = false;
     for (std::uint32_t e = m.incidence.offsets[q]; e < m.incidence.offsets[q + 1]; ++e)
       intact = intact || !m.bonds.broken[m.incidence.bond[e]];
-    if (m.particles.alive[q]) EXPECT_TRUE(intact) << q;
+    if (m.particles.alive[q]) {
+      EXPECT_TRUE(intact) << q;
+    }
   }
   EXPECT_GT(ledger.removal_energy, 0.0);
 }

@@ -131,6 +131,10 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
   }
   if (!springs.empty() && !full_debond_) {
     const SpringCounts c = count_springs(b, springs);
+    for (std::size_t f = 0; f < debond_fractions.size(); ++f)
+      if (!debond_temperatures_[f] &&
+          static_cast<double>(c.broken) >= debond_fractions[f] * static_cast<double>(c.total))
+        debond_temperatures_[f] = temperature;
     if (c.broken == c.total) {
       full_debond_ = temperature;
       full_debond_step_ = step;

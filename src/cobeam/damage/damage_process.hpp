@@ -5,6 +5,7 @@
 // of removals, the counts for series.csv and the energy taken out by deletions. Every decision is
 // made serially in particle / bond order from values computed per element, so the outcome is the
 // same for any thread count. Removed particles never come back and deleted bonds never heal.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -41,6 +42,10 @@ class DamageProcess {
   std::optional<double> first_spring_damage_temperature() const { return first_spring_damage_; }
   std::optional<double> full_debond_temperature() const { return full_debond_; }
   std::optional<std::int64_t> full_debond_step() const { return full_debond_step_; }
+  /// Temperature change when the broken fraction of the interface springs first reached
+  /// debond_fractions[k].
+  static constexpr std::array<double, 3> debond_fractions{0.5, 0.9, 0.99};
+  const std::array<std::optional<double>, 3>& debond_temperatures() const { return debond_temperatures_; }
 
  private:
   void remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress, bool orphan);
@@ -60,6 +65,7 @@ class DamageProcess {
   double temperature_ = 0;  // at the last call
   std::optional<double> first_removal_, first_matrix_failure_, first_spring_damage_, full_debond_;
   std::optional<std::int64_t> full_debond_step_;
+  std::array<std::optional<double>, 3> debond_temperatures_;
 };
 
 }  // namespace cobeam
