@@ -10,3 +10,22 @@ endif()
 add_executable(static_vs_explicit static_vs_explicit.cpp)
 target_link_libraries(static_vs_explicit PRIVATE cobeam_lib)
 cobeam_set_warnings(static_vs_explicit)
+
+# The FCC lattice benchmark of the performance issue (bench/fcc_lattice.sh): the problem, the
+# end-to-end run, and the Google Benchmark kernels with their serial reference loops.
+add_library(cobeam_fcc_problem STATIC fcc_problem.cpp reference_kernel.cpp)
+target_link_libraries(cobeam_fcc_problem PUBLIC cobeam_lib)
+cobeam_set_warnings(cobeam_fcc_problem)
+
+add_executable(fcc_lattice fcc_lattice.cpp)
+target_link_libraries(fcc_lattice PRIVATE cobeam_fcc_problem)
+cobeam_set_warnings(fcc_lattice)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(kernels kernels.cpp)
+  target_link_libraries(kernels PRIVATE cobeam_fcc_problem benchmark::benchmark)
+  cobeam_set_warnings(kernels)
+else()
+  message(WARNING "bench/kernels needs Google Benchmark: apt-get install libbenchmark-dev (skipped)")
+endif()
