@@ -62,6 +62,10 @@ Schema make_schema() {
              "(instead of bonding.gap_tolerance)")
             .optional()
             .range_open(0.0, 20.0));
+  s.add(choice("bonding.particle_order", {"morton", "packing"},
+               "Numbering of the model's particles: along a Morton curve (memory locality: faster kernels) or "
+               "that of the packing (model particle k = packing particle k, less the unbonded ones)")
+            .default_value("morton"));
   // [materials.NAME] and [phases]
   s.add(real("materials.*.density", "kg/m^3", "Density of the continuum material").required().positive());
   s.add(real("materials.*.youngs_modulus_micro", "Pa",
@@ -280,6 +284,7 @@ std::string relative_to_case(const Config& c, const std::string& path) {
 BondingSettings read_bonding(const Config& c, Problems& problems) {
   BondingSettings b;
   b.gap_tolerance = c.real("bonding.gap_tolerance");
+  b.locality_order = c.string("bonding.particle_order") == "morton";
   if (c.has("bonding.coordination")) {
     b.coordination = c.real("bonding.coordination");
     if (c.where("bonding.gap_tolerance").file != "default")

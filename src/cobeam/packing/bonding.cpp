@@ -6,6 +6,7 @@
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/cell_list.hpp"
+#include "cobeam/packing/locality_order.hpp"
 #include "cobeam/packing/packing_stats.hpp"
 #include "cobeam/physics/beam_bond.hpp"
 
@@ -65,6 +66,7 @@ ModelBuildOptions model_build_options(const Packing& packing, const BondingSetti
                                          : bonding.gap_tolerance * diameter;
   o.correct_density_for_packing_fraction = correct_density_for_packing_fraction;
   o.density_scale = density_scale;
+  o.locality_order = bonding.locality_order;
   return o;
 }
 
@@ -98,11 +100,15 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
   // Unbonded particles are not part of the solid: they would float in place and bias face means.
   std::vector<std::uint32_t> new_id(n_in, 0);
   std::vector<std::size_t> kept;
-  for (std::size_t k = 0; k < n_in; ++k) {
-    if (degree[k] == 0 && options.drop_unbonded) continue;
-    new_id[k] = static_cast<std::uint32_t>(kept.size());
-    kept.push_back(k);
-  }
+  for (std::size_t k = 0; k < n_in; ++k)
+    if (degree[k] > 0 || !options.drop_unbonded) kept.push_back(k);
+  if (options.locality_order) kept = morton_order(packing.centre, kept, packing.box);
+  for (std::size_t k = 0; k < kept.size(); ++k) new_id[kept[k]] = static_cast<std::uint32_t>(k);
+  // Bonds in (i, j) order of the new ids, i < j, so the kernel also walks memory in order.
+  std::vector<std::array<std::uint32_t, 2>> bonded;
+  bonded.reserve(pairs.size());
+  for (const auto& [a, c] : pairs) bonded.push_back({std::min(new_id[a], new_id[c]), std::max(new_id[a], new_id[c])});
+  if (options.locality_order) std::sort(bonded.begin(), bonded.end());
 
   Model m;
   m.box = packing.box;
@@ -127,11 +133,10 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
   }
 
   Bonds& b = m.bonds;
-  for (const auto& [src_i, src_j] : pairs) {
-    const std::uint32_t i = new_id[src_i], j = new_id[src_j];  // renumbering keeps i < j and the order
+  for (const auto& [i, j] : bonded) {
     const Vec3 d = p.position[j] - p.position[i];
     const double length = d.norm();
-    COBEAM_VERIFY(length > 0, "particles " << src_i << " and " << src_j << " coincide");
+    COBEAM_VERIFY(length > 0, "particles " << kept[i] << " and " << kept[j] << " of the packing coincide");
     const Vec3 n0 = d / length;
     const Vec3 t0 = perpendicular(n0);
     const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j]);

@@ -31,6 +31,11 @@ struct ModelBuildOptions {
   bool correct_density_for_packing_fraction = true;
   // Particles with no bond are left out of the model (Model::dropped_unbonded counts them).
   bool drop_unbonded = true;
+  // Number the particles along a Morton curve (packing/locality_order.hpp) instead of in packing
+  // order: several times faster kernels on packings that come out in random order. Cases use it
+  // unless bonding.particle_order = "packing"; off by default here so that a test's particle k is
+  // packing particle k.
+  bool locality_order = false;
   MixingRules mixing;  // bonds between two phases
 };
 
@@ -39,6 +44,7 @@ struct ModelBuildOptions {
 struct BondingSettings {
   double gap_tolerance = 0.1;          // mean diameters
   std::optional<double> coordination;  // target 2 N_b / N; overrides gap_tolerance when set
+  bool locality_order = true;          // ModelBuildOptions::locality_order
 };
 
 /// Build options for `packing`: the gap tolerance in metres from `bonding`.

@@ -9,6 +9,10 @@
 
 #include "cobeam/core/vec.hpp"
 
+// The kernel calls these per bond; GCC otherwise keeps beam_strain out of line, which costs the
+// bond loop about a third of its speed (bench/kernels: reference loop vs production kernel).
+#define COBEAM_INLINE [[gnu::always_inline]] inline
+
 namespace cobeam {
 
 struct BeamStiffness {
@@ -46,7 +50,7 @@ namespace beam_detail {
 /// atan2(s, c) for the small angles a bonded lattice lives at, without the libm call (a quarter
 /// of the kernel's time otherwise): for c > 0 and |s/c| < 1e-2 the series
 /// x - x^3/3 + x^5/5 - x^7/7 has relative error below x^8/9 < 1.2e-17, i.e. round-off.
-inline double angle_atan2(double s, double c) {
+COBEAM_INLINE double angle_atan2(double s, double c) {
   if (c > 0 && std::abs(s) < 1e-2 * c) {
     const double x = s / c, x2 = x * x;
     return x * (1.0 - x2 * (1.0 / 3.0 - x2 * (1.0 / 5.0 - x2 * (1.0 / 7.0))));
@@ -55,7 +59,7 @@ inline double angle_atan2(double s, double c) {
 }
 
 /// Rotation vector of the minimal rotation taking unit n onto unit e (zero when they coincide).
-inline Vec3 bend_vector(const Vec3& n, const Vec3& e) {
+COBEAM_INLINE Vec3 bend_vector(const Vec3& n, const Vec3& e) {
   const Vec3 c = n.cross(e);
   const double s = c.norm();
   if (s < 1e-14) return Vec3::Zero();
@@ -63,7 +67,7 @@ inline Vec3 bend_vector(const Vec3& n, const Vec3& e) {
 }
 
 /// Applies the minimal rotation taking unit a onto unit b to v (Rodrigues with w = a x b, c = a.b).
-inline Vec3 swing(const Vec3& a, const Vec3& b, const Vec3& v) {
+COBEAM_INLINE Vec3 swing(const Vec3& a, const Vec3& b, const Vec3& v) {
   const Vec3 w = a.cross(b);
   const double c = a.dot(b);
   return c * v + w.cross(v) + (w.dot(v) / (1.0 + c)) * w;
@@ -71,7 +75,7 @@ inline Vec3 swing(const Vec3& a, const Vec3& b, const Vec3& v) {
 
 }  // namespace beam_detail
 
-inline BeamStrain beam_strain(const BeamGeometry& g) {
+COBEAM_INLINE BeamStrain beam_strain(const BeamGeometry& g) {
   const double length = g.chord.norm();
   const Vec3 n = g.chord / length;
   BeamStrain s;
@@ -87,7 +91,7 @@ inline BeamStrain beam_strain(const BeamGeometry& g) {
 
 /// Actions of the beam on its two particles (METHOD.md 1.3). The shear force follows from moment
 /// equilibrium with the current length, so F_i + F_j = 0 and M_i + M_j + d x F_j = 0 hold exactly.
-inline BeamLoad beam_load(const BeamGeometry& g, const BeamStiffness& k, const BeamStrain& s) {
+COBEAM_INLINE BeamLoad beam_load(const BeamGeometry& g, const BeamStiffness& k, const BeamStrain& s) {
   const double length = g.chord.norm();
   const Vec3 n = g.chord / length;
   const Vec3 torsion = (k.torsion * s.twist) * n;
@@ -106,7 +110,7 @@ inline BeamLoad beam_load(const BeamGeometry& g, const BeamStiffness& k) {
 
 /// Elastic energy whose derivatives are the moments above: 0.5 k_n delta^2
 /// + (2EI/L0)(|theta_i|^2 + theta_i.theta_j + |theta_j|^2) + 0.5 S_n phi^2.
-inline double beam_energy(const BeamStiffness& k, const BeamStrain& s) {
+COBEAM_INLINE double beam_energy(const BeamStiffness& k, const BeamStrain& s) {
   return 0.5 * k.axial * s.elongation * s.elongation +
          k.bending * (s.bend_i.squaredNorm() + s.bend_i.dot(s.bend_j) + s.bend_j.squaredNorm()) +
          0.5 * k.torsion * s.twist * s.twist;
