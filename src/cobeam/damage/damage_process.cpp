@@ -6,6 +6,7 @@
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/damage/bond_failure.hpp"
 #include "cobeam/damage/particle_removal.hpp"
+#include "cobeam/damage/phase_connectivity.hpp"
 #include "cobeam/physics/bond_energy.hpp"
 #include "cobeam/physics/spring_kernel.hpp"
 
@@ -16,6 +17,7 @@ DamageProcess::DamageProcess(Model& model, const DamageSettings& settings, Stres
   if (settings_.removal.enabled) packing_fraction_ = particle_packing_fraction(model_, volume);
   if (settings_.rankine.enabled) strength_ = rankine_strengths(model_, settings_.rankine);
   for (double m : model_.particles.mass) total_mass_ += m;
+  spring_break_temperature_.assign(model_.springs.size(), std::numeric_limits<double>::quiet_NaN());
 }
 
 bool DamageProcess::has_intact_bond(std::uint32_t q) const {
@@ -35,6 +37,11 @@ void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double t
     const std::uint32_t k = inc.bond[e];
     if (b.broken[k]) continue;
     released += bond_energy(p, b, model_.springs, k, temperature);
+    if (b.law[k] == spring_law) {
+      const auto& bonds = model_.springs.bond;
+      spring_break_temperature_[static_cast<std::size_t>(std::lower_bound(bonds.begin(), bonds.end(), k) - bonds.begin())] =
+          temperature;
+    }
     b.broken[k] = 1;
     b.force_on_i[k].setZero();
     b.moment_on_i[k].setZero();
@@ -80,6 +87,7 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
   if (!springs.empty()) {
     for (std::size_t q = 0; q < springs.size(); ++q) {
       if (springs.step_broke.size() == springs.size() && springs.step_broke[q]) {
+        spring_break_temperature_[q] = temperature;
         candidates.push_back(b.i[springs.bond[q]]);
         candidates.push_back(b.j[springs.bond[q]]);
       }
@@ -128,6 +136,19 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
     const std::size_t before = removals_.size();
     remove_orphans(candidates, step, time, temperature);
     changed = changed || removals_.size() > before;
+  }
+  if (!springs.empty() && !separation_) {
+    const SpringCounts c = count_springs(b, springs);
+    if (static_cast<double>(c.broken) >= 0.99 * static_cast<double>(c.total) &&
+        c.broken > broken_at_last_separation_check_) {
+      broken_at_last_separation_check_ = c.broken;
+      if (phases_separated(model_)) {
+        separation_ = temperature;
+        separation_step_ = step;
+        log::info("step {}: the inclusions are no longer bonded to the matrix (dT = {:.6g} K, {} of {} springs broken)",
+                  step, temperature, c.broken, c.total);
+      }
+    }
   }
   if (!springs.empty() && !full_debond_) {
     const SpringCounts c = count_springs(b, springs);

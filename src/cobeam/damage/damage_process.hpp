@@ -41,11 +41,17 @@ class DamageProcess {
   std::optional<double> first_matrix_failure_temperature() const { return first_matrix_failure_; }
   std::optional<double> first_spring_damage_temperature() const { return first_spring_damage_; }
   std::optional<double> full_debond_temperature() const { return full_debond_; }
+  /// When the inclusions' main bodies stopped being bonded to the matrix's (phase_connectivity.hpp);
+  /// checked once 99 % of the springs are broken, whenever the broken count grows.
+  std::optional<double> separation_temperature() const { return separation_; }
+  std::optional<std::int64_t> separation_step() const { return separation_step_; }
   std::optional<std::int64_t> full_debond_step() const { return full_debond_step_; }
   /// Temperature change when the broken fraction of the interface springs first reached
   /// debond_fractions[k].
   static constexpr std::array<double, 3> debond_fractions{0.5, 0.9, 0.99};
   const std::array<std::optional<double>, 3>& debond_temperatures() const { return debond_temperatures_; }
+  /// Per interface spring: the temperature change at which it broke (NaN: intact).
+  const std::vector<double>& spring_break_temperatures() const { return spring_break_temperature_; }
 
  private:
   void remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress, bool orphan);
@@ -66,6 +72,10 @@ class DamageProcess {
   std::optional<double> first_removal_, first_matrix_failure_, first_spring_damage_, full_debond_;
   std::optional<std::int64_t> full_debond_step_;
   std::array<std::optional<double>, 3> debond_temperatures_;
+  std::vector<double> spring_break_temperature_;
+  std::optional<double> separation_;
+  std::optional<std::int64_t> separation_step_;
+  std::size_t broken_at_last_separation_check_ = 0;
 };
 
 }  // namespace cobeam

@@ -23,6 +23,7 @@
 #include "cobeam/damage/crack_analysis.hpp"
 #include "cobeam/damage/damage_process.hpp"
 #include "cobeam/damage/interface_setup.hpp"
+#include "cobeam/damage/spring_report.hpp"
 #include "cobeam/io/vtu_writer.hpp"
 #include "cobeam/measure/face_measure.hpp"
 #include "cobeam/measure/probes.hpp"
@@ -242,6 +243,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   fs::remove(out / "particles.pvd");
   fs::remove(out / "damage" / "removals.csv");
   fs::remove(out / "damage" / "crack_analysis.json");
+  fs::remove(out / "damage" / "interface_springs.csv");
   for (const auto& [folder, prefix] : {std::pair{"vtu", "particles_"}, std::pair{"slices", "slice_"}})
     if (fs::is_directory(out / folder))
       for (const auto& entry : fs::directory_iterator(out / folder))
@@ -515,6 +517,12 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     crack_json["interface_radius"] = axis.radius;
     crack_json["axis_from_inclusion"] = from_inclusion;
     io::write_json_atomically(out / "damage" / "crack_analysis.json", crack_json);
+    nlohmann::json files = {"damage/removals.csv", "damage/crack_analysis.json"};
+    if (!model.springs.empty()) {
+      write_interface_springs_csv(out / "damage" / "interface_springs.csv", model, damage->spring_break_temperatures(),
+                                  temperature, axis);
+      files.push_back("damage/interface_springs.csv");
+    }
     const double first = cracks.first_removal_interface_distance;
     nlohmann::json d = {{"removed_particles", c.removed_particles},
                         {"orphan_particles", c.orphan_particles},
@@ -527,11 +535,13 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
                         {"interface_springs_broken", c.springs_broken},
                         {"full_debond_delta_T", optional_json(damage->full_debond_temperature())},
                         {"full_debond_step", optional_json(damage->full_debond_step())},
+                        {"separation_delta_T", optional_json(damage->separation_temperature())},
+                        {"separation_step", optional_json(damage->separation_step())},
                         {"first_removal_delta_T", optional_json(damage->first_removal_temperature())},
                         {"first_matrix_failure_delta_T", optional_json(damage->first_matrix_failure_temperature())},
                         {"first_spring_damage_delta_T", optional_json(damage->first_spring_damage_temperature())},
                         {"crack_analysis", crack_json},
-                        {"files", {"damage/removals.csv", "damage/crack_analysis.json"}}};
+                        {"files", files}};
     if (!interface_json.is_null()) d["interface"] = interface_json;
     for (std::size_t f = 0; f < DamageProcess::debond_fractions.size(); ++f)
       d["debond_delta_T"][fmt::format("{:g}", DamageProcess::debond_fractions[f])] =
