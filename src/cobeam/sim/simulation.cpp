@@ -543,9 +543,10 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
                         {"crack_analysis", crack_json},
                         {"files", files}};
     if (!interface_json.is_null()) d["interface"] = interface_json;
-    for (std::size_t f = 0; f < DamageProcess::debond_fractions.size(); ++f)
-      d["debond_delta_T"][fmt::format("{:g}", DamageProcess::debond_fractions[f])] =
-          optional_json(damage->debond_temperatures()[f]);
+    if (!model.springs.empty())
+      for (std::size_t f = 0; f < DamageProcess::debond_fractions.size(); ++f)
+        d["debond_delta_T"][fmt::format("{:g}", DamageProcess::debond_fractions[f])] =
+            optional_json(damage->debond_temperatures()[f]);
     summary["damage"] = d;
   }
   summary["stress_volume"] = s.stress_volume == StressVolume::sample ? "sample" : "layered";
