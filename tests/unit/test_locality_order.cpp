@@ -61,7 +61,9 @@ TEST(LocalityOrder, RenumberingIsAPermutationThatKeepsEveryBond) {
   for (std::size_t k = 0; k < a.bonds.size(); ++k) bond_a[{a.bonds.i[k], a.bonds.j[k]}] = k;
   for (std::size_t k = 0; k < b.bonds.size(); ++k) {
     ASSERT_LT(b.bonds.i[k], b.bonds.j[k]);
-    if (k > 0) ASSERT_LT(std::pair(b.bonds.i[k - 1], b.bonds.j[k - 1]), std::pair(b.bonds.i[k], b.bonds.j[k]));
+    if (k > 0) {
+      ASSERT_LT(std::pair(b.bonds.i[k - 1], b.bonds.j[k - 1]), std::pair(b.bonds.i[k], b.bonds.j[k]));
+    }
     const std::size_t i = to_a[b.bonds.i[k]], j = to_a[b.bonds.j[k]];
     const std::size_t ka = bond_a.at({std::min(i, j), std::max(i, j)});
     EXPECT_DOUBLE_EQ(b.bonds.rest_length[k], a.bonds.rest_length[ka]);
