@@ -25,18 +25,14 @@
 #include "cobeam/solver/verlet.hpp"
 #include "fcc_problem.hpp"
 
+#include "bench_clock.hpp"
+
 using namespace cobeam;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-/// Peak resident set of the process so far, MiB (getrusage: ru_maxrss is in KiB on Linux).
-double peak_rss_mib() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
+using bench::now;
+using bench::peak_rss_mib;
 
 int usage() {
   std::fprintf(stderr,

@@ -33,22 +33,14 @@
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
 
+#include "bench_clock.hpp"
+
 using namespace cobeam;
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-/// Peak resident memory of the process so far, MiB.
-double peak_rss_mib() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_maxrss) / 1024.0;
-}
+using bench::now;
+using bench::peak_rss_mib;
 
 Material silica() {
   Material m;

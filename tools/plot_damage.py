@@ -78,6 +78,20 @@ def drawable(values):
     return finite.size > 0 and np.any(finite != 0)
 
 
+def line_panel(ax, x, x_label, series, columns, empty_text, y_label, title):
+    """Draws series[c] against x for each (column, label), or empty_text when there is none."""
+    for c, label in columns:
+        ax.plot(x, series[c], label=label)
+    if columns:
+        ax.legend(fontsize=8)
+    else:
+        ax.text(0.5, 0.5, empty_text, ha="center", va="center", transform=ax.transAxes)
+    ax.set_xlabel(x_label)
+    ax.set_ylabel(y_label)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+
+
 def main():
     parser = argparse.ArgumentParser(description="Damage counts, energies and removed particles of a cobeam run.")
     parser.add_argument("run_dir", metavar="RUN_DIR", help="a cobeam run folder (with series.csv)")
@@ -110,35 +124,13 @@ def main():
 
     panels = 3 if removals is not None else 2
     fig = plt.figure(figsize=(5.2 * panels, 4.4))
-    ax_counts = fig.add_subplot(1, panels, 1)
-    drawn = 0
-    for c in COUNTS:
-        if c in series and drawable(series[c]):
-            ax_counts.plot(x, series[c], label=c.replace("_", " "))
-            drawn += 1
-    if drawn:
-        ax_counts.legend(fontsize=8)
-    else:
-        ax_counts.text(0.5, 0.5, "no damage", ha="center", va="center", transform=ax_counts.transAxes)
-    ax_counts.set_xlabel(x_label)
-    ax_counts.set_ylabel("count")
-    ax_counts.set_title("(a) damage")
-    ax_counts.grid(alpha=0.3)
-
-    ax_energy = fig.add_subplot(1, panels, 2)
-    drawn = 0
-    for c in ENERGIES:
-        if c in series and np.any(np.isfinite(series[c])):
-            ax_energy.plot(x, series[c], label=c[: -len("_J")].replace("_", " "))
-            drawn += 1
-    if drawn:
-        ax_energy.legend(fontsize=8)
-    else:
-        ax_energy.text(0.5, 0.5, "no energy columns", ha="center", va="center", transform=ax_energy.transAxes)
-    ax_energy.set_xlabel(x_label)
-    ax_energy.set_ylabel("energy (J)")
-    ax_energy.set_title("(b) energies")
-    ax_energy.grid(alpha=0.3)
+    line_panel(fig.add_subplot(1, panels, 1), x, x_label, series,
+               [(c, c.replace("_", " ")) for c in COUNTS if c in series and drawable(series[c])],
+               "no damage", "count", "(a) damage")
+    line_panel(fig.add_subplot(1, panels, 2), x, x_label, series,
+               [(c, c[: -len("_J")].replace("_", " ")) for c in ENERGIES
+                if c in series and np.any(np.isfinite(series[c]))],
+               "no energy columns", "energy (J)", "(b) energies")
 
     if removals is not None:
         ax_polar = fig.add_subplot(1, panels, 3, projection="polar")
