@@ -52,7 +52,7 @@ TEST(InterfaceSpring, ContinuousAtTheCriticalOpeningWhereItPeaks) {
 // The work under the monotonic curve up to the break (trapezoid rule, 1.5e5 intervals: error
 // ~1e-9 relative) equals the closed form less the tail beyond 15 u_c, 16 e^-14 K0 u_c^2 = 1.3e-5
 // of it; and, step by step, the work done equals the stored energy plus the dissipation the
-// update reports (its one-sided rule errs by about the opening increment over u_c: 1e-4 here).
+// update reports (trapezoid rule in the damage, second order in the opening increment 1e-4 u_c).
 TEST(InterfaceSpring, WorkToFailureIsTwoAndAHalfK0UcSquared) {
   EXPECT_DOUBLE_EQ(spring_fracture_work(normal_only), 2.5 * k0 * uc * uc);
   SpringState st;
@@ -69,7 +69,7 @@ TEST(InterfaceSpring, WorkToFailureIsTwoAndAHalfK0UcSquared) {
   }
   const double tail = 16.0 * std::exp(-14.0) * k0 * uc * uc;
   EXPECT_NEAR(work, 2.5 * k0 * uc * uc - tail, 1e-8 * k0 * uc * uc);
-  EXPECT_NEAR(stored + dissipated, work, 1e-4 * work);
+  EXPECT_NEAR(stored + dissipated, work, 1e-7 * work);
   EXPECT_NEAR(stored, 0.5 * k0 * 15 * uc * 15 * uc * std::exp(-14.0), 1e-12 * k0 * uc * uc);
 }
 

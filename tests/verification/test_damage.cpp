@@ -185,13 +185,13 @@ TEST(Damage, RemovedParticlesNeverComeBackAndBrokenBondsNeverHeal) {
 }
 
 // The ledger: initial + thermal work = elastic + kinetic + damping + interface + breakage + removal.
-// Tolerances, from what the discretisation leaves (measured: 2e-6, 6e-5, 8e-3):
+// Tolerances, from what the discretisation leaves (measured: 2e-6, 6e-5, 6e-3 undamped / 2e-3 damped):
 //  - undamped, no damage: only Verlet's bounded shadow-energy fluctuation, ~(omega dt)^2 of the
 //    kinetic energy, which is 3 % of the total here: 1e-5;
 //  - local damping: its force switches sign with the velocity within a step: 3e-4;
 //  - damage: a deletion after the loads leaves the first half kick of that step with the old
-//    forces, and the spring dissipation uses a one-sided rule, both first order in dt: 1.5e-2 at
-//    dt = 2e-8 s, and at dt / 4 at most 0.35 of that (first order gives 0.25).
+//    forces, first order in dt: 1.5e-2 at dt = 2e-8 s, and at dt / 4 at most 0.35 of that
+//    (first order gives 0.25; measured 0.26 and 0.19).
 TEST(Damage, EnergyBalance) {
   auto relative_error = [](const DamageRun& r) {
     const EnergyLedger& l = r.ledger;

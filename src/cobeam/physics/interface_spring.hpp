@@ -61,6 +61,7 @@ struct SpringGeometry {
 struct SpringState {
   double max_opening = 0;  // largest opening reached (normal, or effective in mixed mode), m
   double damage = 0;       // D in [0, 1)
+  double undamaged_energy = 0;  // 0.5 (K0 <u>^2 + K_s |u_s|^2) at the last update, J
 };
 
 struct SpringResult {
@@ -75,9 +76,8 @@ struct SpringResult {
 };
 
 /// Evaluates the spring and advances its damage (irreversible). The dissipation of a damage
-/// increment dD is 0.5 (K0 <u>^2 + K_s |u_s|^2) dD (the thermodynamic force of the damage), taken
-/// at this update's openings: a one-sided rule whose error per update is of the order of the
-/// opening change per step, i.e. tiny for the small steps of an explicit run.
+/// increment dD is 0.5 (K0 <u>^2 + K_s |u_s|^2) dD (the thermodynamic force of the damage),
+/// integrated by the trapezoid rule between the last update's openings and this one's.
 inline SpringResult interface_spring_update(const SpringGeometry& g, const SpringParameters& p, InterfaceShear shear,
                                             SpringState& state) {
   SpringResult r{};
@@ -118,7 +118,8 @@ inline SpringResult interface_spring_update(const SpringGeometry& g, const Sprin
   }
   const double compression = std::min(r.opening, 0.0);
   r.energy = (1.0 - d) * undamaged + 0.5 * p.normal_stiffness * compression * compression;
-  r.dissipated = (d - old_damage) * undamaged;
+  r.dissipated = (d - old_damage) * 0.5 * (state.undamaged_energy + undamaged);
+  state.undamaged_energy = undamaged;
   return r;
 }
 
