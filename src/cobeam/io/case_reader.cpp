@@ -18,9 +18,10 @@ namespace fs = std::filesystem;
 Schema make_schema() {
   Schema s;
   // [packing]
-  s.add(choice("packing.source", {"jittered", "lattice", "file", "lubachevsky_stillinger"},
-               "Where the particles come from: a jittered FCC lattice, a regular lattice, a packing file, or "
-               "the Lubachevsky-Stillinger generator")
+  s.add(choice("packing.source", {"jittered", "lattice", "file", "lubachevsky_stillinger", "force_biased"},
+               "Where the particles come from: a jittered FCC lattice, a regular lattice, a packing file, "
+               "the Lubachevsky-Stillinger generator (the reference), or the force-biased generator (faster for "
+               "very large N)")
             .default_value("jittered"));
   s.add(string("packing.file", "Packing file (text format, docs/packing-format.md); relative to the case file")
             .optional());
@@ -35,7 +36,7 @@ Schema make_schema() {
   s.add(real("packing.jitter", "", "Jittered packing: per-axis random shift, as a fraction of the lattice diameter")
             .default_value(0.05)
             .range(0.0, 0.25));
-  s.add(integer("packing.seed", "", "Jittered and Lubachevsky-Stillinger packings: random seed").default_value(1).min(0));
+  s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed").default_value(1).min(0));
   s.add(integer("packing.ls.particles", "", "Lubachevsky-Stillinger: number of spheres").default_value(5000).range(2, 100000000));
   s.add(choice("packing.ls.distribution", {"uniform", "monodisperse", "lognormal"},
                "Lubachevsky-Stillinger: radius distribution (uniform in [1-spread, 1+spread] R)")
@@ -52,6 +53,29 @@ Schema make_schema() {
   s.add(real("packing.ls.jamming_pressure", "", "Lubachevsky-Stillinger: stop (jammed) above this reduced pressure")
             .default_value(1e9)
             .positive());
+  // [packing.fb]: its own table, so that each key names the one generator that reads it.
+  s.add(integer("packing.fb.particles", "", "Force-biased: number of spheres").default_value(5000).range(2, 100000000));
+  s.add(choice("packing.fb.distribution", {"uniform", "monodisperse", "lognormal"},
+               "Force-biased: radius distribution (as packing.ls.distribution; the same radii for the same seed)")
+            .default_value("uniform"));
+  s.add(real("packing.fb.spread", "", "Force-biased: uniform half-width, or sigma of ln R for lognormal")
+            .default_value(0.2)
+            .range_closed_open(0.0, 1.0));
+  s.add(real("packing.fb.target_fraction", "", "Force-biased: stop at this packing fraction")
+            .default_value(0.6)
+            .range_open(0.0, 0.74));
+  s.add(real("packing.fb.initial_outer_fraction", "",
+             "Force-biased: packing fraction of the outer (pushing) radii at the start; above the target")
+            .default_value(0.8)
+            .range(0.0, 2.0));
+  s.add(real("packing.fb.contraction", "",
+             "Force-biased: tau of the outer-radius schedule (larger: slower and denser; ~6000 for a few "
+             "thousand spheres in a walled box at 0.6)")
+            .default_value(2000.0)
+            .min(1.0));
+  s.add(integer("packing.fb.max_iterations", "", "Force-biased: stop after this many iterations (0: no limit)")
+            .default_value(0)
+            .min(0));
   // [bonding]
   s.add(real("bonding.gap_tolerance", "mean diameters",
              "A pair whose gap |x_i - x_j| - R_i - R_j is at most this (times the mean diameter) is bonded")
@@ -317,6 +341,7 @@ PackingSettings read_packing(const Config& c, Problems& problems) {
   } else {
     out.source = source == "lattice"                   ? PackingSource::lattice
                  : source == "lubachevsky_stillinger" ? PackingSource::lubachevsky_stillinger
+                 : source == "force_biased"           ? PackingSource::force_biased
                                                       : PackingSource::jittered;
     if (c.has("packing.file"))
       problems.add(c.where("packing.file"), "packing.file",
@@ -341,6 +366,19 @@ PackingSettings read_packing(const Config& c, Problems& problems) {
   out.ls.growth_rate = c.real("packing.ls.growth_rate");
   out.ls.jamming_pressure = c.real("packing.ls.jamming_pressure");
   out.ls.periodic = false;  // walled: the boundary conditions need flat faces
+  out.fb.particles = static_cast<std::size_t>(c.integer("packing.fb.particles"));
+  const std::string& fb_dist = c.string("packing.fb.distribution");
+  out.fb.distribution = fb_dist == "monodisperse" ? RadiusDistribution::monodisperse
+                        : fb_dist == "lognormal"  ? RadiusDistribution::lognormal
+                                                  : RadiusDistribution::uniform;
+  out.fb.spread = c.real("packing.fb.spread");
+  out.fb.target_fraction = c.real("packing.fb.target_fraction");
+  out.fb.initial_outer_fraction = c.real("packing.fb.initial_outer_fraction");
+  out.fb.contraction = c.real("packing.fb.contraction");
+  out.fb.max_iterations = c.integer("packing.fb.max_iterations");
+  if (source == "force_biased" && !(out.fb.initial_outer_fraction > out.fb.target_fraction))
+    problems.add(c.where("packing.fb.initial_outer_fraction"), "packing.fb.initial_outer_fraction",
+                 fmt::format("must exceed packing.fb.target_fraction ({})", out.fb.target_fraction));
 
   return out;
 }

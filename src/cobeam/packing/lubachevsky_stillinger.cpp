@@ -37,6 +37,7 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/packing/ls_event_heap.hpp"
+#include "cobeam/packing/size_factors.hpp"
 
 namespace cobeam {
 namespace {
@@ -97,30 +98,8 @@ inline double exit_time(const double p[3], const double v[3], double h, double g
 }
 
 // ---------------------------------------------------------------------------------------------
-// Deterministic random numbers: mt19937_64's output is fixed by the standard; the conversions to
-// uniform and normal deviates are written here (the std distributions differ between libraries).
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double normal() {                                                              // Box-Muller
-    if (has_spare_) {
-      has_spare_ = false;
-      return spare_;
-    }
-    const double u1 = 1.0 - uniform();  // (0, 1]
-    const double u2 = uniform();
-    const double r = std::sqrt(-2.0 * std::log(u1));
-    spare_ = r * std::sin(2.0 * kPi * u2);
-    has_spare_ = true;
-    return r * std::cos(2.0 * kPi * u2);
-  }
-
- private:
-  std::mt19937_64 engine_;
-  double spare_ = 0;
-  bool has_spare_ = false;
-};
+// Deterministic random numbers, shared with the force-biased generator (size_factors.hpp).
+using Rng = PackingRng;
 
 // ---------------------------------------------------------------------------------------------
 // The engine. Internal units: lengths in ell (chosen so that s = 1 at the target fraction, i.e. the
@@ -394,20 +373,7 @@ void Engine::validate() const {
 }
 
 std::vector<double> Engine::draw_size_factors(Rng& rng) const {
-  std::vector<double> a(n_, 1.0);
-  for (double& value : a) {
-    switch (set_.distribution) {
-      case RadiusDistribution::monodisperse:
-        break;
-      case RadiusDistribution::uniform:
-        value = 1.0 - set_.spread + 2.0 * set_.spread * rng.uniform();
-        break;
-      case RadiusDistribution::lognormal:
-        value = std::exp(set_.spread * rng.normal());
-        break;
-    }
-  }
-  return a;
+  return cobeam::draw_size_factors(set_.distribution, set_.spread, n_, rng);
 }
 
 void Engine::set_up_grid(double max_rho) {

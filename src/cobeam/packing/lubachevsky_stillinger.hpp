@@ -43,12 +43,9 @@
 
 #include "cobeam/model/box.hpp"
 #include "cobeam/packing/packing.hpp"
+#include "cobeam/packing/size_factors.hpp"  // RadiusDistribution
 
 namespace cobeam {
-
-/// Size factors a_i: monodisperse a = 1; uniform: a in [1 - spread, 1 + spread] (mean 1);
-/// lognormal: ln a ~ Normal(0, spread^2) (the median is 1), not truncated.
-enum class RadiusDistribution { monodisperse, uniform, lognormal };
 
 struct LsProgress {
   double fraction = 0;            // current packing fraction

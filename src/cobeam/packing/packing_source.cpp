@@ -40,6 +40,21 @@ Packing make_packing(const PackingSettings& s, LsResult* report) {
       }
       return p;
     }
+    case PackingSource::force_biased: {
+      FbSettings fb = s.fb;
+      fb.box = s.box;
+      fb.seed = s.seed;
+      if (!fb.progress)
+        fb.progress = [target = fb.target_fraction](const FbProgress& pr) {
+          log::info("packing: force-biased fraction {:.4f} of {:.4f} (outer {:.4f}), {} iterations ({:.3g} "
+                    "iterations/s), {:.0f} s",
+                    pr.fraction, target, pr.outer_fraction, pr.iterations, pr.iterations_per_second, pr.seconds);
+        };
+      FbResult r = generate_force_biased_packing(fb);
+      log::info("packing: force-biased stopped ({}): fraction {:.4f}, {} iterations in {:.1f} s", r.stop_reason,
+                r.fraction, r.iterations, r.seconds);
+      return std::move(r.packing);
+    }
     case PackingSource::file: return read_packing(s.file);
     case PackingSource::lattice:
       return make_lattice_packing(s.box, s.simple_cubic ? LatticeKind::simple_cubic : LatticeKind::fcc,
