@@ -12,6 +12,7 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/force_biased.hpp"
 #include "cobeam/packing/lubachevsky_stillinger.hpp"
+#include "support/ks_test.hpp"
 
 namespace cobeam {
 namespace {
@@ -93,18 +94,7 @@ TEST(ForceBiasedPacking, SameSeedSamePackingBitForBit) {
   EXPECT_NE(std::memcmp(a.packing.centre.data(), c.packing.centre.data(), a.packing.size() * sizeof(Vec3)), 0);
 }
 
-// Two-sided one-sample Kolmogorov-Smirnov statistic D = sup |F_n - F|, and its critical value at
-// alpha = 1e-3 (asymptotic): 1.9495 / sqrt(n), as in the LS verification test.
-double ks_statistic(std::vector<double> x, const std::function<double(double)>& cdf) {
-  std::sort(x.begin(), x.end());
-  const double n = static_cast<double>(x.size());
-  double d = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double f = cdf(x[i]);
-    d = std::max({d, (static_cast<double>(i) + 1.0) / n - f, f - static_cast<double>(i) / n});
-  }
-  return d;
-}
+using test::ks_statistic;
 
 // The size factors only: one iteration, then a_i = radius_i / radius_scale.
 std::vector<double> size_factors(RadiusDistribution distribution, double spread, std::size_t n) {

@@ -13,21 +13,12 @@
 
 #include "cobeam/packing/cell_list.hpp"
 #include "cobeam/packing/lubachevsky_stillinger.hpp"
+#include "support/ks_test.hpp"
 
 namespace cobeam {
 namespace {
 
-// Two-sided one-sample Kolmogorov-Smirnov statistic D = sup |F_n - F|.
-double ks_statistic(std::vector<double> x, const std::function<double(double)>& cdf) {
-  std::sort(x.begin(), x.end());
-  const double n = static_cast<double>(x.size());
-  double d = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double f = cdf(x[i]);
-    d = std::max({d, (static_cast<double>(i) + 1.0) / n - f, f - static_cast<double>(i) / n});
-  }
-  return d;
-}
+using test::ks_statistic;
 
 // Critical value of D at significance alpha = 1e-3 (asymptotic, fine for n in the thousands):
 // sqrt(-ln(alpha / 2) / 2) / sqrt(n) = 1.9495 / sqrt(n). With a fixed seed the test is
