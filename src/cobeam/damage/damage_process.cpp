@@ -37,11 +37,7 @@ void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double t
     const std::uint32_t k = inc.bond[e];
     if (b.broken[k]) continue;
     released += bond_energy(p, b, model_.springs, k, temperature);
-    if (b.law[k] == spring_law) {
-      const auto& bonds = model_.springs.bond;
-      spring_break_temperature_[static_cast<std::size_t>(std::lower_bound(bonds.begin(), bonds.end(), k) - bonds.begin())] =
-          temperature;
-    }
+    if (b.law[k] == spring_law) spring_break_temperature_[model_.springs.index_of(k)] = temperature;
     b.broken[k] = 1;
     b.force_on_i[k].setZero();
     b.moment_on_i[k].setZero();
@@ -137,9 +133,9 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
     remove_orphans(candidates, step, time, temperature);
     changed = changed || removals_.size() > before;
   }
-  if (!springs.empty() && !separation_) {
+  if (!springs.empty() && (!separation_ || !full_debond_)) {
     const SpringCounts c = count_springs(b, springs);
-    if (static_cast<double>(c.broken) >= 0.99 * static_cast<double>(c.total) &&
+    if (!separation_ && static_cast<double>(c.broken) >= 0.99 * static_cast<double>(c.total) &&
         c.broken > broken_at_last_separation_check_) {
       broken_at_last_separation_check_ = c.broken;
       if (phases_separated(model_)) {
@@ -149,17 +145,16 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
                   step, temperature, c.broken, c.total);
       }
     }
-  }
-  if (!springs.empty() && !full_debond_) {
-    const SpringCounts c = count_springs(b, springs);
-    for (std::size_t f = 0; f < debond_fractions.size(); ++f)
-      if (!debond_temperatures_[f] &&
-          static_cast<double>(c.broken) >= debond_fractions[f] * static_cast<double>(c.total))
-        debond_temperatures_[f] = temperature;
-    if (c.broken == c.total) {
-      full_debond_ = temperature;
-      full_debond_step_ = step;
-      log::info("step {}: every interface spring is broken (dT = {:.6g} K)", step, temperature);
+    if (!full_debond_) {
+      for (std::size_t f = 0; f < debond_fractions.size(); ++f)
+        if (!debond_temperatures_[f] &&
+            static_cast<double>(c.broken) >= debond_fractions[f] * static_cast<double>(c.total))
+          debond_temperatures_[f] = temperature;
+      if (c.broken == c.total) {
+        full_debond_ = temperature;
+        full_debond_step_ = step;
+        log::info("step {}: every interface spring is broken (dT = {:.6g} K)", step, temperature);
+      }
     }
   }
   return changed;

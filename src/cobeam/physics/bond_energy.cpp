@@ -1,7 +1,5 @@
 #include "cobeam/physics/bond_energy.hpp"
 
-#include <algorithm>
-
 #include "cobeam/core/error.hpp"
 #include "cobeam/physics/beam_bond.hpp"
 
@@ -15,9 +13,8 @@ double bond_energy(const Particles& p, const Bonds& b, const InterfaceSprings& s
   const Quat& qj = p.orientation[j];
   const double free_length = b.rest_length[k] * (1.0 + b.cte[k] * temperature_change);
   if (b.law[k] == spring_law) {
-    const auto it = std::lower_bound(s.bond.begin(), s.bond.end(), static_cast<std::uint32_t>(k));
-    COBEAM_VERIFY(it != s.bond.end() && *it == k, "bond " << k << " is a spring without spring data");
-    const auto q = static_cast<std::size_t>(it - s.bond.begin());
+    const std::size_t q = s.index_of(static_cast<std::uint32_t>(k));
+    COBEAM_VERIFY(q < s.size() && s.bond[q] == k, "bond " << k << " is a spring without spring data");
     SpringState state = s.state[q];  // a copy: evaluating must not advance the damage
     const SpringGeometry g{p.position[j] - p.position[i], qi * b.axis_i[k], qj * b.axis_j[k], free_length};
     return interface_spring_update(g, s.parameters[q], s.shear, state).energy;

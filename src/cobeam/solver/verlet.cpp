@@ -14,15 +14,19 @@ VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Dampi
   COBEAM_VERIFY(dt > 0, "dt " << dt);
 }
 
+void VerletIntegrator::evaluate_bonds(double temperature, bool with_energy) {
+  compute_bond_loads(model_.particles, model_.bonds, {temperature, with_energy});
+  if (model_.springs.empty()) return;
+  const SpringPassTotals t =
+      compute_spring_loads(model_.particles, model_.bonds, model_.springs, temperature, with_energy);
+  ledger_.interface_dissipation += t.dissipated;
+  ledger_.breakage_energy += t.released;
+}
+
 void VerletIntegrator::compute_loads(bool with_energy, bool accumulate) {
   Particles& p = model_.particles;
   const double temperature = temperature_.value(time_);
-  compute_bond_loads(p, model_.bonds, {temperature, with_energy});
-  if (!model_.springs.empty()) {
-    const SpringPassTotals t = compute_spring_loads(p, model_.bonds, model_.springs, temperature, with_energy);
-    ledger_.interface_dissipation += t.dissipated;
-    ledger_.breakage_energy += t.released;
-  }
+  evaluate_bonds(temperature, with_energy);
   if (track_energy_ && temperature != last_temperature_)
     ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_, dt_);
   last_temperature_ = temperature;
@@ -70,14 +74,8 @@ void VerletIntegrator::step() {
 }
 
 double VerletIntegrator::elastic_energy() {
-  const double temperature = temperature_.value(time_);
-  compute_bond_loads(model_.particles, model_.bonds, {temperature, true});
-  if (!model_.springs.empty()) {
-    // At the state of the last evaluation the springs change nothing; keep the books anyway.
-    const SpringPassTotals t = compute_spring_loads(model_.particles, model_.bonds, model_.springs, temperature, true);
-    ledger_.interface_dissipation += t.dissipated;
-    ledger_.breakage_energy += t.released;
-  }
+  // At the state of the last evaluation the springs change nothing; the books are kept anyway.
+  evaluate_bonds(temperature_.value(time_), true);
   return total_bond_energy(model_.bonds);
 }
 

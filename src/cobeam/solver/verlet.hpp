@@ -45,6 +45,8 @@ class VerletIntegrator {
  private:
   // accumulate: add this evaluation's damping power x dt to the ledger (once per step).
   void compute_loads(bool with_energy, bool accumulate);
+  // The beam and spring passes into the per-bond buffers; spring dissipation and breakage to the ledger.
+  void evaluate_bonds(double temperature, bool with_energy);
   void kick();
 
   Model& model_;
