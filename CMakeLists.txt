@@ -23,6 +23,9 @@ endif()
 
 file(GLOB_RECURSE COBEAM_SOURCES CONFIGURE_DEPENDS src/cobeam/*.cpp)
 add_library(cobeam_lib STATIC ${COBEAM_SOURCES})
+# The bond kernel's vector loop needs sqrt without errno (it then maps to vsqrtpd); the results are
+# the same, only the unused errno write goes.
+set_source_files_properties(src/cobeam/physics/bond_kernel.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_include_directories(cobeam_lib PUBLIC src)
 target_compile_features(cobeam_lib PUBLIC cxx_std_20)
 target_compile_definitions(cobeam_lib PUBLIC COBEAM_VERSION="${PROJECT_VERSION}" COBEAM_GIT_COMMIT="${COBEAM_GIT_COMMIT}")

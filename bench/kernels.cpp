@@ -203,7 +203,10 @@ class RatioReporter : public benchmark::ConsoleReporter {
 };
 
 /// Largest |reference - production| of the bond buffers over the largest |production|: the two
-/// loops must compute the same law (they are the same operations, so this is 0 or round-off).
+/// loops must compute the same law, so this is round-off. The production kernel orders and fuses
+/// (FMA) the operations differently, and the elongation L - L0 is a difference of lengths that
+/// agree to about 1e-5 on this lattice, so round-off is about eps / 1e-5 = 2e-11; the check allows
+/// 1e-9, far below what a wrong term would give (order 1).
 double reference_mismatch(Model& m) {
   compute_bond_loads(m.particles, m.bonds, {});
   const Bonds production = m.bonds;
@@ -239,7 +242,7 @@ int main(int argc, char** argv) {
     const double mismatch = reference_mismatch(*fixture);
     std::printf("FCC lattice M = %d (%s): %zu particles, %zu bonds; reference vs production: %.1e\n", lattice.M,
                 lattice.source.c_str(), fixture->particles.size(), fixture->bonds.size(), mismatch);
-    if (mismatch > 1e-12) {
+    if (mismatch > 1e-9) {
       std::fprintf(stderr, "kernels: the reference and production bond loads differ (%.3e relative)\n", mismatch);
       return 1;
     }

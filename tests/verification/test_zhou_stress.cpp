@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 #include <random>
 
@@ -15,7 +16,9 @@ namespace {
 // A simple-cubic lattice held at its initial positions and heated by dT: every bond is compressed
 // by L alpha dT, so an interior particle (six bonds) carries sigma = -(k_n alpha dT / L) I, with
 // Omega = V / phi = (4/3 pi R^3) / (pi/6) = L^3 (L = 2R). Exact for the discrete system: the only
-// error is round-off, hence 1e-12 relative.
+// error is round-off, and it is that of the elongation L - L0 (1 + alpha dT), a difference of two
+// numbers that agree to alpha dT = 2.25e-4, so its relative error is a few eps / (alpha dT) = 1e-12:
+// the tolerance is 8 of those.
 TEST(ZhouStress, HeatedHeldCubicLatticeIsHydrostatic) {
   Box box;
   box.hi = Vec3::Constant(0.01);
@@ -28,13 +31,14 @@ TEST(ZhouStress, HeatedHeldCubicLatticeIsHydrostatic) {
   test::evaluate(m, dT);
   const ParticleStress s = zhou_particle_stress(m);
   const double expected = -kn * alpha * dT / length;
+  const double tol = 8 * std::numeric_limits<double>::epsilon() / (alpha * dT) * std::abs(expected);
   int interior = 0;
   for (std::size_t i = 0; i < m.particles.size(); ++i) {
     if (m.incidence.offsets[i + 1] - m.incidence.offsets[i] != 6) continue;
     ++interior;
-    EXPECT_LT((s.tensor[i] - expected * Mat3::Identity()).norm(), 1e-12 * std::abs(expected)) << "particle " << i;
-    EXPECT_NEAR(s.first_invariant[i], 3 * expected, 1e-12 * std::abs(expected));
-    EXPECT_NEAR(s.mean[i], expected, 1e-12 * std::abs(expected));
+    EXPECT_LT((s.tensor[i] - expected * Mat3::Identity()).norm(), tol) << "particle " << i;
+    EXPECT_NEAR(s.first_invariant[i], 3 * expected, 3 * tol);
+    EXPECT_NEAR(s.mean[i], expected, tol);
     EXPECT_LT(s.von_mises[i], 1e-9 * std::abs(expected));
   }
   EXPECT_EQ(interior, 27);  // the 3 x 3 x 3 core of a 5^3 lattice

@@ -1,40 +1,129 @@
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 
+#include <algorithm>
+
 #include "cobeam/physics/beam_bond.hpp"
+#include "cobeam/physics/beam_lanes.hpp"
 
 namespace cobeam {
 namespace {
 
-template <bool WithEnergy>
-void bond_loop(const Particles& p, Bonds& b, double temperature_change) {
-  const auto n_bonds = static_cast<std::ptrdiff_t>(b.size());
-#pragma omp parallel for schedule(static) if (n_bonds >= parallel_min_items())
-  for (std::ptrdiff_t k = 0; k < n_bonds; ++k) {
-    if (b.law[k] != beam_law) continue;  // the spring kernel writes these slots
-    if (b.broken[k]) {
-      b.force_on_i[k].setZero();
-      b.moment_on_i[k].setZero();
-      b.moment_on_j[k].setZero();
-      if constexpr (WithEnergy) b.energy[k] = 0;
-      continue;
-    }
-    const std::uint32_t i = b.i[k], j = b.j[k];
-    const Quat& qi = p.orientation[i];
-    const Quat& qj = p.orientation[j];
-    const BeamGeometry g{p.position[j] - p.position[i],
-                         qi * b.axis_i[k],
-                         qi * b.tangent_i[k],
-                         qj * b.axis_j[k],
-                         qj * b.tangent_j[k],
-                         b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
-    const BeamStiffness stiffness{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
-    const BeamStrain strain = beam_strain(g);
-    const BeamLoad load = beam_load(g, stiffness, strain);
-    b.force_on_i[k] = load.force_on_i;
-    b.moment_on_i[k] = load.moment_on_i;
-    b.moment_on_j[k] = load.moment_on_j;
-    if constexpr (WithEnergy) b.energy[k] = beam_energy(stiffness, strain);
+// The beam pass runs over blocks of `block` consecutive bonds. Each block is one vector loop over
+// its lanes (beam_lanes.hpp), with the results staged in local arrays and then stored; bonds that
+// are broken, follow another law or fall outside the lane law's angle range are settled in the
+// store loop. Every bond takes the same path whatever the thread count, so the bits do not depend
+// on it. A last, partial block is computed as the final full block of the array and stores only
+// its own lanes; fewer bonds than one block go through beam_strain/beam_load.
+constexpr int block = 8;
+
+struct BlockOut {
+  alignas(64) double f[3][block];
+  alignas(64) double mi[3][block];
+  alignas(64) double mj[3][block];
+  alignas(64) double energy[block];
+  alignas(64) double exact[block];
+};
+
+void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy) {
+  const std::uint32_t i = b.i[k], j = b.j[k];
+  const Quat& qi = p.orientation[i];
+  const Quat& qj = p.orientation[j];
+  const BeamGeometry g{p.position[j] - p.position[i], qi * b.axis_i[k], qi * b.tangent_i[k],
+                       qj * b.axis_j[k], qj * b.tangent_j[k],
+                       b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
+  const BeamStiffness stiffness{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
+  const BeamStrain strain = beam_strain(g);
+  const BeamLoad load = beam_load(g, stiffness, strain);
+  b.force_on_i[k] = load.force_on_i;
+  b.moment_on_i[k] = load.moment_on_i;
+  b.moment_on_j[k] = load.moment_on_j;
+  if (with_energy) b.energy[k] = beam_energy(stiffness, strain);
+}
+
+// Built for AVX2+FMA and for the baseline x86-64; the loader picks the one the CPU runs.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define COBEAM_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
+#else
+#define COBEAM_KERNEL_CLONES
+#endif
+
+COBEAM_KERNEL_CLONES
+/// Lanes of bonds k0 ... k0 + block - 1 (all must exist).
+void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temperature_change, BlockOut& out) {
+  const double* pos = p.position.data()->data();
+  const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
+  const double* axis_i = b.axis_i.data()->data();
+  const double* tangent_i = b.tangent_i.data()->data();
+  const double* axis_j = b.axis_j.data()->data();
+  const double* tangent_j = b.tangent_j.data()->data();
+  const std::uint32_t* bond_i = b.i.data();
+  const std::uint32_t* bond_j = b.j.data();
+  const double* rest_length = b.rest_length.data();
+  const double* cte = b.cte.data();
+  const double* axial = b.axial_stiffness.data();
+  const double* bending = b.bending_stiffness.data();
+  const double* torsion = b.torsion_stiffness.data();
+#pragma omp simd
+  for (int l = 0; l < block; ++l) {
+    const std::size_t k = k0 + static_cast<std::size_t>(l);
+    const std::size_t i = bond_i[k], j = bond_j[k];
+    lanes::LaneIn in;
+    in.chord = {pos[3 * j] - pos[3 * i], pos[3 * j + 1] - pos[3 * i + 1], pos[3 * j + 2] - pos[3 * i + 2]};
+    in.qv_i = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2]};
+    in.qw_i = quat[4 * i + 3];
+    in.qv_j = {quat[4 * j], quat[4 * j + 1], quat[4 * j + 2]};
+    in.qw_j = quat[4 * j + 3];
+    in.axis_i = {axis_i[3 * k], axis_i[3 * k + 1], axis_i[3 * k + 2]};
+    in.tangent_i = {tangent_i[3 * k], tangent_i[3 * k + 1], tangent_i[3 * k + 2]};
+    in.axis_j = {axis_j[3 * k], axis_j[3 * k + 1], axis_j[3 * k + 2]};
+    in.tangent_j = {tangent_j[3 * k], tangent_j[3 * k + 1], tangent_j[3 * k + 2]};
+    in.free_length = rest_length[k] * (1.0 + cte[k] * temperature_change);
+    in.axial = axial[k];
+    in.bending = bending[k];
+    in.torsion = torsion[k];
+    const lanes::LaneOut r = lanes::beam_lane(in);
+    out.f[0][l] = r.force_on_i.x, out.f[1][l] = r.force_on_i.y, out.f[2][l] = r.force_on_i.z;
+    out.mi[0][l] = r.moment_on_i.x, out.mi[1][l] = r.moment_on_i.y, out.mi[2][l] = r.moment_on_i.z;
+    out.mj[0][l] = r.moment_on_j.x, out.mj[1][l] = r.moment_on_j.y, out.mj[2][l] = r.moment_on_j.z;
+    out.energy[l] = r.energy;
+    out.exact[l] = r.exact;
+  }
+}
+
+void settle_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy,
+                 const BlockOut* out, int lane) {
+  if (b.law[k] != beam_law) return;  // the spring kernel writes these slots
+  if (b.broken[k]) {
+    b.force_on_i[k].setZero();
+    b.moment_on_i[k].setZero();
+    b.moment_on_j[k].setZero();
+    if (with_energy) b.energy[k] = 0;
+  } else if (out == nullptr || out->exact[lane] != 0.0) {
+    exact_bond(p, b, k, temperature_change, with_energy);
+  } else {
+    b.force_on_i[k] = {out->f[0][lane], out->f[1][lane], out->f[2][lane]};
+    b.moment_on_i[k] = {out->mi[0][lane], out->mi[1][lane], out->mi[2][lane]};
+    b.moment_on_j[k] = {out->mj[0][lane], out->mj[1][lane], out->mj[2][lane]};
+    if (with_energy) b.energy[k] = out->energy[lane];
+  }
+}
+
+void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool with_energy) {
+  const std::size_t n_bonds = b.size();
+  if (n_bonds < block) {
+    for (std::size_t k = 0; k < n_bonds; ++k) settle_bond(p, b, k, temperature_change, with_energy, nullptr, 0);
+    return;
+  }
+  const auto n_blocks = static_cast<std::ptrdiff_t>((n_bonds + block - 1) / block);
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n_bonds) >= parallel_min_items())
+  for (std::ptrdiff_t blk = 0; blk < n_blocks; ++blk) {
+    const std::size_t k0 = static_cast<std::size_t>(blk) * block;
+    const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
+    BlockOut out;
+    block_lanes(p, b, start, temperature_change, out);
+    for (std::size_t k = k0; k < std::min(k0 + block, n_bonds); ++k)
+      settle_bond(p, b, k, temperature_change, with_energy, &out, static_cast<int>(k - start));
   }
 }
 
@@ -49,10 +138,8 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
   }
   if (options.with_energy) {
     if (bonds.energy.size() != n) bonds.energy.assign(n, 0.0);
-    bond_loop<true>(particles, bonds, options.temperature_change);
-  } else {
-    bond_loop<false>(particles, bonds, options.temperature_change);
   }
+  if (bonds.size() > 0) bond_loop(particles, bonds, options.temperature_change, options.with_energy);
 }
 
 void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles) {

@@ -1,0 +1,120 @@
+// The production bond kernel (blocks of SIMD lanes, beam_lanes.hpp) against the readable beam law
+// of beam_bond.hpp evaluated bond by bond here, on a bonded cube whose particles are displaced and
+// rotated at random. Three regimes are mixed in one state, so every path of the kernel is taken:
+// small rotations (the lane series), rotations of 0.05-0.5 rad (past the series' |s| < 1e-2 c range,
+// so those bonds must be redone exactly: a lane series used there would be off by about x^8/9 ~ 1e-6
+// relative), and broken bonds (zero loads). Bond counts below one block and with a partial last
+// block are covered by truncating the bond list.
+//
+// Tolerance: the two paths differ only in rounding (operation order, FMA contraction). The
+// elongation L - L_free is a difference of two lengths, so its absolute round-off is a few eps L;
+// everything else is products and sums of O(1)-conditioned terms. Per bond: force components within
+// 1e-12 |F_ref| + 64 eps k_n L, moments within 1e-12 |M_ref| + 64 eps k_b (k_b |theta| is the moment
+// scale, theta carrying round-off of order eps), energy within 1e-10 E_ref + 64 eps k_n L |delta|.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "cobeam/physics/beam_bond.hpp"
+#include "cobeam/physics/bond_kernel.hpp"
+#include "support/lattice_sample.hpp"
+
+namespace cobeam {
+namespace {
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+Quat quat_of(const Vec3& rotation) {
+  const double a = rotation.norm();
+  if (a == 0) return Quat::Identity();
+  return Quat(Eigen::AngleAxisd(a, rotation / a));
+}
+
+/// Displaces every particle by up to 1e-3 R, rotates most by up to 1e-3 rad and every seventh by
+/// 0.05-0.5 rad, and breaks every eleventh bond.
+Model deformed_cube() {
+  Model m = test::jittered_cube(0.01, 10);
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double r = m.particles.mean_radius();
+  for (std::size_t k = 0; k < m.particles.size(); ++k) {
+    m.particles.position[k] += 1e-3 * r * Vec3(u(rng), u(rng), u(rng));
+    Vec3 axis(u(rng), u(rng), u(rng));
+    axis.normalize();
+    const double angle = k % 7 == 0 ? 0.05 + 0.45 * (0.5 + 0.5 * u(rng)) : 1e-3 * u(rng);
+    m.particles.orientation[k] = quat_of(angle * axis) * m.particles.orientation[k];
+  }
+  for (std::size_t b = 0; b < m.bonds.size(); b += 11) m.bonds.broken[b] = 1;
+  return m;
+}
+
+void truncate_bonds(Bonds& b, std::size_t n) {
+  for (auto* v : {&b.i, &b.j}) v->resize(n);
+  for (auto* v : {&b.rest_length, &b.cte, &b.axial_stiffness, &b.bending_stiffness, &b.torsion_stiffness,
+                  &b.section_radius})
+    v->resize(n);
+  for (auto* v : {&b.axis_i, &b.tangent_i, &b.axis_j, &b.tangent_j}) v->resize(n);
+  for (auto* v : {&b.broken, &b.law}) v->resize(n);
+  b.force_on_i.clear(), b.moment_on_i.clear(), b.moment_on_j.clear(), b.energy.clear();
+}
+
+void expect_matches_beam_law(const Model& m, double dT) {
+  const Particles& p = m.particles;
+  const Bonds& b = m.bonds;
+  ASSERT_EQ(b.force_on_i.size(), b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (b.broken[k]) {
+      EXPECT_EQ(b.force_on_i[k].norm() + b.moment_on_i[k].norm() + b.moment_on_j[k].norm() + b.energy[k], 0.0);
+      continue;
+    }
+    const Quat& qi = p.orientation[b.i[k]];
+    const Quat& qj = p.orientation[b.j[k]];
+    const BeamGeometry g{p.position[b.j[k]] - p.position[b.i[k]], qi * b.axis_i[k], qi * b.tangent_i[k],
+                         qj * b.axis_j[k], qj * b.tangent_j[k], b.rest_length[k] * (1.0 + b.cte[k] * dT)};
+    const BeamStiffness s{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
+    const BeamStrain strain = beam_strain(g);
+    const BeamLoad ref = beam_load(g, s, strain);
+    const double length = g.chord.norm();
+    const double f_tol = 1e-12 * ref.force_on_i.norm() + 64 * eps * s.axial * length;
+    const double m_tol = 1e-12 * (ref.moment_on_i.norm() + ref.moment_on_j.norm()) + 64 * eps * s.bending;
+    const double e_ref = beam_energy(s, strain);
+    const double e_tol = 1e-10 * e_ref + 64 * eps * s.axial * length * std::abs(strain.elongation);
+    EXPECT_LT((b.force_on_i[k] - ref.force_on_i).lpNorm<Eigen::Infinity>(), f_tol) << "bond " << k;
+    EXPECT_LT((b.moment_on_i[k] - ref.moment_on_i).lpNorm<Eigen::Infinity>(), m_tol) << "bond " << k;
+    EXPECT_LT((b.moment_on_j[k] - ref.moment_on_j).lpNorm<Eigen::Infinity>(), m_tol) << "bond " << k;
+    EXPECT_NEAR(b.energy[k], e_ref, e_tol) << "bond " << k;
+  }
+}
+
+TEST(BondKernel, MatchesTheBeamLawInEveryRegime) {
+  Model m = deformed_cube();
+  ASSERT_GT(m.bonds.size(), 1000u);
+  const double dT = 7.0;
+  compute_bond_loads(m.particles, m.bonds, {dT, true});
+  expect_matches_beam_law(m, dT);
+
+  // The state really has bonds on both sides of the series range (else one path is untested).
+  int large = 0;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    const Vec3 n = (m.particles.position[m.bonds.j[k]] - m.particles.position[m.bonds.i[k]]).normalized();
+    const Vec3 a = m.particles.orientation[m.bonds.i[k]] * m.bonds.axis_i[k];
+    large += n.cross(a).norm() > 1e-2 * n.dot(a);
+  }
+  EXPECT_GT(large, 100);
+  EXPECT_LT(large, static_cast<int>(m.bonds.size()) / 2);
+}
+
+TEST(BondKernel, ShortAndPartialBlocksMatchTheBeamLaw) {
+  for (std::size_t n : {1u, 5u, 8u, 13u, 203u}) {
+    Model m = deformed_cube();
+    truncate_bonds(m.bonds, n);
+    compute_bond_loads(m.particles, m.bonds, {-3.0, true});
+    SCOPED_TRACE(n);
+    expect_matches_beam_law(m, -3.0);
+  }
+}
+
+}  // namespace
+}  // namespace cobeam
