@@ -182,8 +182,7 @@ int tensile_command(const RunArgs& a) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json j;
   j["version"] = COBEAM_VERSION;
-  j["packing"] = {{"hash", cobeam::packing_hash(packing)}, {"particles", packing.size()},
-                  {"packing_fraction", packing.packing_fraction()}};
+  j["packing"] = cobeam::packing_record(packing, s.material, build);
   j["micro"] = {{"youngs_modulus", s.material.youngs_modulus_micro}, {"radius_ratio", s.material.radius_ratio},
                 {"poisson_ratio", s.material.poisson_ratio_micro}};
   j["youngs_modulus"] = m.mean_youngs_modulus();

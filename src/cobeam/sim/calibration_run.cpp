@@ -36,24 +36,11 @@ nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann
   const Packing packing = make_packing(s.packing);
   const ModelBuildOptions build =
       model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction);
-  Material probe = s.targets.front().material;
-  probe.youngs_modulus_micro = 1, probe.radius_ratio = 0.5;  // statistics only
-  const Model model = build_model(packing, {probe}, std::vector<std::uint8_t>(packing.size(), 0), build);
-  const BondingStats stats = bonding_stats(model);
-  log::info("packing: {} particles ({} used), {} bonds, coordination {:.3f}, packing fraction {:.4f}", packing.size(),
-            model.particles.size(), stats.bonds, stats.coordination, model.packing_fraction);
 
   nlohmann::json j;
   j["version"] = COBEAM_VERSION;
   j["git_commit"] = COBEAM_GIT_COMMIT;
-  j["packing"] = {{"hash", packing_hash(packing)},
-                  {"particles", packing.size()},
-                  {"particles_bonded", model.particles.size()},
-                  {"bonds", stats.bonds},
-                  {"coordination", stats.coordination},
-                  {"packing_fraction", model.packing_fraction},
-                  {"mean_radius", packing.mean_radius()},
-                  {"gap_tolerance", build.gap_tolerance}};
+  j["packing"] = packing_record(packing, s.targets.front().material, build);
   for (const auto& target : s.targets) {
     log::info("calibrating {}: target E = {:g} Pa, nu = {:g}", target.material.name, target.youngs_modulus,
               target.poisson_ratio);
@@ -82,6 +69,23 @@ nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann
 }
 
 }  // namespace
+
+nlohmann::json packing_record(const Packing& packing, Material material, const ModelBuildOptions& build) {
+  material.youngs_modulus_micro = 1, material.radius_ratio = 0.5;  // statistics only
+  const Model model =
+      build_model(packing, {material}, std::vector<std::uint8_t>(packing.size(), 0), build);
+  const BondingStats stats = bonding_stats(model);
+  log::info("packing: {} particles ({} used), {} bonds, coordination {:.3f}, packing fraction {:.4f}", packing.size(),
+            model.particles.size(), stats.bonds, stats.coordination, model.packing_fraction);
+  return {{"hash", packing_hash(packing)},
+          {"particles", packing.size()},
+          {"particles_bonded", model.particles.size()},
+          {"bonds", stats.bonds},
+          {"coordination", stats.coordination},
+          {"packing_fraction", model.packing_fraction},
+          {"mean_radius", packing.mean_radius()},
+          {"gap_tolerance", build.gap_tolerance}};
+}
 
 nlohmann::json run_calibration(const io::CalibrationSettings& s, const std::string& out_dir,
                                const nlohmann::json& resolved_case) {

@@ -8,9 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cobeam/io/case_reader.hpp"
+#include "cobeam/packing/bonding.hpp"
+#include "cobeam/packing/packing.hpp"
 #include "cobeam/sim/run_settings.hpp"
 
 namespace cobeam {
+
+/// The packing's hash and statistics (particles, bonds, coordination, packing fraction, mean radius,
+/// gap tolerance) as calibration.json and tensile.json record them.
+nlohmann::json packing_record(const Packing& packing, Material material, const ModelBuildOptions& build);
 
 nlohmann::json run_calibration(const io::CalibrationSettings& settings, const std::string& out_dir,
                                const nlohmann::json& resolved_case);
