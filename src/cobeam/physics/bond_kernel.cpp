@@ -122,6 +122,24 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool wit
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
     BlockOut out;
     block_lanes(p, b, start, temperature_change, out);
+    // The common block: eight intact beams inside the series range, stored without tests.
+    bool clean = start == k0;
+    for (int l = 0; l < block && clean; ++l)
+      clean = b.law[k0 + l] == beam_law && !b.broken[k0 + l] && out.exact[l] == 0.0;
+    if (clean) {
+      double* f = b.force_on_i[k0].data();
+      double* mi = b.moment_on_i[k0].data();
+      double* mj = b.moment_on_j[k0].data();
+      for (int l = 0; l < block; ++l)
+        for (int c = 0; c < 3; ++c) {
+          f[3 * l + c] = out.f[c][l];
+          mi[3 * l + c] = out.mi[c][l];
+          mj[3 * l + c] = out.mj[c][l];
+        }
+      if (with_energy)
+        for (int l = 0; l < block; ++l) b.energy[k0 + l] = out.energy[l];
+      continue;
+    }
     for (std::size_t k = k0; k < std::min(k0 + block, n_bonds); ++k)
       settle_bond(p, b, k, temperature_change, with_energy, &out, static_cast<int>(k - start));
   }
