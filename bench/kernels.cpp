@@ -13,8 +13,7 @@
 // Byte model (compulsory traffic: every array element the pass touches counted once per call, as
 // if the particle data each bond reads again were always cached; Vec3 24 B, Quat 32 B):
 //   bond pass, per bond   reads  law 1 + broken 1 + i, j 8 + rest_length, cte 16
-//                                + axial, bending, torsion stiffness 24 + axis_i, tangent_i,
-//                                axis_j, tangent_j 96                                 = 146 B
+//                                + axial, bending, torsion stiffness 24 + axis 24     =  74 B
 //                         writes force_on_i, moment_on_i, moment_on_j                 =  72 B
 //              per particle reads position 24 + orientation 32                        =  56 B
 //   gather,    per bond   reads force_on_i, moment_on_i, moment_on_j (once, though force_on_i
@@ -53,7 +52,7 @@ using namespace cobeam;
 
 namespace {
 
-constexpr double bond_pass_bytes_per_bond = 146 + 72;
+constexpr double bond_pass_bytes_per_bond = 74 + 72;
 constexpr double bond_pass_bytes_per_particle = 56;
 constexpr double gather_bytes_per_bond = 82;
 constexpr double gather_bytes_per_particle = 52;

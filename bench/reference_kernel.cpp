@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cobeam/physics/beam_bond.hpp"  // reference_tangent: the bond layout's rule, not the law
+
 namespace cobeam::bench {
 namespace {
 
@@ -43,10 +45,11 @@ void reference_bond_loads(const Particles& p, Bonds& b, double temperature_chang
     const std::uint32_t i = b.i[k], j = b.j[k];
     // Current chord and the bond axes and tangents carried by each end's rotation.
     const Vec3 chord = p.position[j] - p.position[i];
-    const Vec3 axis_i = p.orientation[i] * b.axis_i[k];
-    const Vec3 tangent_i = p.orientation[i] * b.tangent_i[k];
-    const Vec3 axis_j = p.orientation[j] * b.axis_j[k];
-    const Vec3 tangent_j = p.orientation[j] * b.tangent_j[k];
+    const Vec3 tangent0 = reference_tangent(b.axis[k]);
+    const Vec3 axis_i = p.orientation[i] * b.axis[k];
+    const Vec3 tangent_i = p.orientation[i] * tangent0;
+    const Vec3 axis_j = p.orientation[j] * b.axis[k];
+    const Vec3 tangent_j = p.orientation[j] * tangent0;
     const double free_length = b.rest_length[k] * (1.0 + b.cte[k] * temperature_change);
 
     // Strain: elongation, bend of each end against the chord, twist about the chord.

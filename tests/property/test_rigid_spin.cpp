@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "cobeam/physics/beam_bond.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
 #include "support/two_particles.hpp"
@@ -44,9 +44,7 @@ TEST(RigidSpin, PairTurnedThenSpunStaysUnbent) {
     integrator.step();
     const Particles& p = m.particles;
     const Bonds& b = m.bonds;
-    const BeamGeometry g{p.position[1] - p.position[0], p.orientation[0] * b.axis_i[0],
-                         p.orientation[0] * b.tangent_i[0], p.orientation[1] * b.axis_j[0],
-                         p.orientation[1] * b.tangent_j[0], b.rest_length[0]};
+    const BeamGeometry g = beam_geometry(p, b, 0, 0.0);
     const BeamStrain strain = beam_strain(g);
     worst_bend = std::max({worst_bend, strain.bend_i.norm(), strain.bend_j.norm(), std::abs(strain.twist)});
   }

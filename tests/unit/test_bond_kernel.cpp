@@ -17,7 +17,7 @@
 #include <limits>
 #include <random>
 
-#include "cobeam/physics/beam_bond.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 #include "support/lattice_sample.hpp"
 
@@ -55,7 +55,7 @@ void truncate_bonds(Bonds& b, std::size_t n) {
   for (auto* v : {&b.rest_length, &b.cte, &b.axial_stiffness, &b.bending_stiffness, &b.torsion_stiffness,
                   &b.section_radius})
     v->resize(n);
-  for (auto* v : {&b.axis_i, &b.tangent_i, &b.axis_j, &b.tangent_j}) v->resize(n);
+  b.axis.resize(n);
   for (auto* v : {&b.broken, &b.law}) v->resize(n);
   b.force_on_i.clear(), b.moment_on_i.clear(), b.moment_on_j.clear(), b.energy.clear();
 }
@@ -69,11 +69,8 @@ void expect_matches_beam_law(const Model& m, double dT) {
       EXPECT_EQ(b.force_on_i[k].norm() + b.moment_on_i[k].norm() + b.moment_on_j[k].norm() + b.energy[k], 0.0);
       continue;
     }
-    const Quat& qi = p.orientation[b.i[k]];
-    const Quat& qj = p.orientation[b.j[k]];
-    const BeamGeometry g{p.position[b.j[k]] - p.position[b.i[k]], qi * b.axis_i[k], qi * b.tangent_i[k],
-                         qj * b.axis_j[k], qj * b.tangent_j[k], b.rest_length[k] * (1.0 + b.cte[k] * dT)};
-    const BeamStiffness s{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
+    const BeamGeometry g = beam_geometry(p, b, k, dT);
+    const BeamStiffness s = beam_stiffness_of(b, k);
     const BeamStrain strain = beam_strain(g);
     const BeamLoad ref = beam_load(g, s, strain);
     const double length = g.chord.norm();
@@ -99,7 +96,7 @@ TEST(BondKernel, MatchesTheBeamLawInEveryRegime) {
   int large = 0;
   for (std::size_t k = 0; k < m.bonds.size(); ++k) {
     const Vec3 n = (m.particles.position[m.bonds.j[k]] - m.particles.position[m.bonds.i[k]]).normalized();
-    const Vec3 a = m.particles.orientation[m.bonds.i[k]] * m.bonds.axis_i[k];
+    const Vec3 a = m.particles.orientation[m.bonds.i[k]] * m.bonds.axis[k];
     large += n.cross(a).norm() > 1e-2 * n.dot(a);
   }
   EXPECT_GT(large, 100);

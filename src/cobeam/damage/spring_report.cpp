@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cobeam/io/atomic_file.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 
 namespace cobeam {
 
@@ -27,8 +28,7 @@ void write_interface_springs_csv(const std::filesystem::path& path, const Model&
     const Vec3 chord0 = (p.initial_position[j] - p.initial_position[i]).normalized();
     const double alignment = r > 0 ? std::abs(chord0.dot(radial / r)) : 0.0;
     SpringState state = s.state[q];  // a copy: evaluating must not advance the damage
-    const SpringGeometry g{p.position[j] - p.position[i], p.orientation[i] * b.axis_i[k], p.orientation[j] * b.axis_j[k],
-                           b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
+    const SpringGeometry g = spring_geometry(p, b, k, temperature_change);
     const SpringResult now = interface_spring_update(g, s.parameters[q], s.shear, state);
     const Vec3 mid = 0.5 * (p.position[i] + p.position[j]);
     text += fmt::format("{},{},{},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n",

@@ -19,8 +19,10 @@ struct Bonds {
   std::vector<double> bending_stiffness;  // 2 E I / L0, N m (the "4EI/L, 2EI/L" moments are 2x and 1x it)
   std::vector<double> torsion_stiffness;  // S_n = G J / L0 = 2 G I / L0, N m
   std::vector<double> section_radius;     // a = r_mu (R_i + R_j)/2, m
-  // Bond axes at creation, stored in each particle's body frame.
-  std::vector<Vec3> axis_i, tangent_i, axis_j, tangent_j;
+  // Bond direction at creation, n0 = (x_j - x_i)/L0. Bonds are made with every orientation at the
+  // identity, so n0 is the bond axis in both particles' body frames too; the reference tangent
+  // follows from it (reference_tangent in physics/beam_bond.hpp; readers: physics/bond_geometry.hpp).
+  std::vector<Vec3> axis;
   std::vector<std::uint8_t> broken;  // 1 = no longer acts
   // Which law the bond follows. Beams go through the beam kernel; DDZM interface springs
   // (model/interface_springs.hpp) through the spring kernel, which writes the same buffers.

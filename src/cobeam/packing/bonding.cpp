@@ -13,13 +13,6 @@
 namespace cobeam {
 namespace {
 
-// A deterministic unit vector perpendicular to n: n x (the axis along which n is smallest).
-Vec3 perpendicular(const Vec3& n) {
-  Eigen::Index axis;
-  n.cwiseAbs().minCoeff(&axis);
-  return n.cross(Vec3::Unit(axis)).normalized();
-}
-
 // Parameters of a bond between two materials (METHOD.md section 3 defaults): CTE by the
 // length-weighted series rule, E_mu by the harmonic mean (series springs), r_mu and nu_mu by the
 // arithmetic mean. For one material these reduce to that material's values.
@@ -138,7 +131,6 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     const double length = d.norm();
     COBEAM_VERIFY(length > 0, "particles " << kept[i] << " and " << kept[j] << " of the packing coincide");
     const Vec3 n0 = d / length;
-    const Vec3 t0 = perpendicular(n0);
     const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j]);
     const double a = bm.radius_ratio * 0.5 * (p.radius[i] + p.radius[j]);
     const BeamStiffness k = beam_stiffness(bm.youngs_modulus, bm.shear_modulus, a, length);
@@ -150,12 +142,10 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     b.bending_stiffness.push_back(k.bending);
     b.torsion_stiffness.push_back(k.torsion);
     b.section_radius.push_back(a);
-    const Quat qi_inv = p.orientation[i].conjugate();
-    const Quat qj_inv = p.orientation[j].conjugate();
-    b.axis_i.push_back(qi_inv * n0);
-    b.tangent_i.push_back(qi_inv * t0);
-    b.axis_j.push_back(qj_inv * n0);
-    b.tangent_j.push_back(qj_inv * t0);
+    COBEAM_VERIFY(p.orientation[i].coeffs() == Quat::Identity().coeffs() &&
+                      p.orientation[j].coeffs() == Quat::Identity().coeffs(),
+                  "bonds are made with every orientation at the identity (Bonds::axis)");
+    b.axis.push_back(n0);
     b.broken.push_back(0);
     b.law.push_back(beam_law);
   }

@@ -75,6 +75,15 @@ COBEAM_INLINE Vec3 swing(const Vec3& a, const Vec3& b, const Vec3& v) {
 
 }  // namespace beam_detail
 
+/// The reference tangent t0 a bond's two ends carry: n0 x e_k, normalised, with e_k the coordinate
+/// axis along which |n0| is smallest (the first such axis on a tie). The twist compares the two
+/// ends' tangents by a ratio, so the vector loop of the kernel uses the same product unnormalised.
+inline Vec3 reference_tangent(const Vec3& n0) {
+  const Vec3 a = n0.cwiseAbs();
+  const Vec3 e = a.x() <= a.y() && a.x() <= a.z() ? Vec3::UnitX() : a.y() <= a.z() ? Vec3::UnitY() : Vec3::UnitZ();
+  return n0.cross(e).normalized();
+}
+
 COBEAM_INLINE BeamStrain beam_strain(const BeamGeometry& g) {
   const double length = g.chord.norm();
   const Vec3 n = g.chord / length;

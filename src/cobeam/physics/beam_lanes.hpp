@@ -36,7 +36,7 @@ struct LaneIn {
   V3 chord;                        // x_j - x_i
   V3 qv_i, qv_j;                   // vector parts of the orientations
   double qw_i, qw_j;               // scalar parts
-  V3 axis_i, tangent_i, axis_j, tangent_j;  // body frames
+  V3 axis;                         // n0, the bond axis in both body frames (Bonds::axis)
   double free_length;
   double axial, bending, torsion;  // BeamStiffness
 };
@@ -47,11 +47,19 @@ struct LaneOut {
   double exact;  // nonzero: outside the series' range, redo with beam_strain / beam_load
 };
 
+/// reference_tangent without the normalisation (the twist is a ratio; beam_bond.hpp).
+COBEAM_INLINE V3 reference_tangent(V3 n) {
+  const double ax = std::abs(n.x), ay = std::abs(n.y), az = std::abs(n.z);
+  const bool use_x = (ax <= ay) & (ax <= az), use_y = ay <= az;
+  return {use_x ? 0.0 : use_y ? -n.z : n.y, use_x ? n.z : use_y ? 0.0 : -n.x, use_x ? -n.y : use_y ? n.x : 0.0};
+}
+
 COBEAM_INLINE LaneOut beam_lane(const LaneIn& in) {
-  const V3 ai = rotate(in.qv_i, in.qw_i, in.axis_i);
-  const V3 ti = rotate(in.qv_i, in.qw_i, in.tangent_i);
-  const V3 aj = rotate(in.qv_j, in.qw_j, in.axis_j);
-  const V3 tj = rotate(in.qv_j, in.qw_j, in.tangent_j);
+  const V3 t0 = reference_tangent(in.axis);
+  const V3 ai = rotate(in.qv_i, in.qw_i, in.axis);
+  const V3 ti = rotate(in.qv_i, in.qw_i, t0);
+  const V3 aj = rotate(in.qv_j, in.qw_j, in.axis);
+  const V3 tj = rotate(in.qv_j, in.qw_j, t0);
 
   const double length = std::sqrt(dot(in.chord, in.chord));
   const double inv_length = 1.0 / length;

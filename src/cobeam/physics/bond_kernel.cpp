@@ -5,6 +5,7 @@
 
 #include "cobeam/physics/beam_bond.hpp"
 #include "cobeam/physics/beam_lanes.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 
 namespace cobeam {
 namespace {
@@ -26,13 +27,8 @@ struct BlockOut {
 };
 
 void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy) {
-  const std::uint32_t i = b.i[k], j = b.j[k];
-  const Quat& qi = p.orientation[i];
-  const Quat& qj = p.orientation[j];
-  const BeamGeometry g{p.position[j] - p.position[i], qi * b.axis_i[k], qi * b.tangent_i[k],
-                       qj * b.axis_j[k], qj * b.tangent_j[k],
-                       b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
-  const BeamStiffness stiffness{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
+  const BeamGeometry g = beam_geometry(p, b, k, temperature_change);
+  const BeamStiffness stiffness = beam_stiffness_of(b, k);
   const BeamStrain strain = beam_strain(g);
   const BeamLoad load = beam_load(g, stiffness, strain);
   b.force_on_i[k] = load.force_on_i;
@@ -53,10 +49,7 @@ COBEAM_KERNEL_CLONES
 void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temperature_change, BlockOut& out) {
   const double* pos = p.position.data()->data();
   const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
-  const double* axis_i = b.axis_i.data()->data();
-  const double* tangent_i = b.tangent_i.data()->data();
-  const double* axis_j = b.axis_j.data()->data();
-  const double* tangent_j = b.tangent_j.data()->data();
+  const double* axis = b.axis.data()->data();
   const std::uint32_t* bond_i = b.i.data();
   const std::uint32_t* bond_j = b.j.data();
   const double* rest_length = b.rest_length.data();
@@ -74,10 +67,7 @@ void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temp
     in.qw_i = quat[4 * i + 3];
     in.qv_j = {quat[4 * j], quat[4 * j + 1], quat[4 * j + 2]};
     in.qw_j = quat[4 * j + 3];
-    in.axis_i = {axis_i[3 * k], axis_i[3 * k + 1], axis_i[3 * k + 2]};
-    in.tangent_i = {tangent_i[3 * k], tangent_i[3 * k + 1], tangent_i[3 * k + 2]};
-    in.axis_j = {axis_j[3 * k], axis_j[3 * k + 1], axis_j[3 * k + 2]};
-    in.tangent_j = {tangent_j[3 * k], tangent_j[3 * k + 1], tangent_j[3 * k + 2]};
+    in.axis = {axis[3 * k], axis[3 * k + 1], axis[3 * k + 2]};
     in.free_length = rest_length[k] * (1.0 + cte[k] * temperature_change);
     in.axial = axial[k];
     in.bending = bending[k];

@@ -1,6 +1,7 @@
 #include "cobeam/physics/spring_kernel.hpp"
 
 #include "cobeam/core/parallel.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 
 namespace cobeam {
 
@@ -21,9 +22,7 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
       if (with_energy) b.energy[k] = 0;
       continue;
     }
-    const std::uint32_t i = b.i[k], j = b.j[k];
-    const SpringGeometry g{p.position[j] - p.position[i], p.orientation[i] * b.axis_i[k],
-                           p.orientation[j] * b.axis_j[k], b.rest_length[k] * (1.0 + b.cte[k] * temperature_change)};
+    const SpringGeometry g = spring_geometry(p, b, k, temperature_change);
     const SpringResult r = interface_spring_update(g, s.parameters[q], s.shear, s.state[q]);
     s.dissipated[q] += r.dissipated;
     s.step_dissipated[q] = r.dissipated;
