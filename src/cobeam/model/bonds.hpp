@@ -35,6 +35,11 @@ struct Bonds {
   std::vector<double> energy;     // J, filled only when the kernel is asked for energies
 
   std::size_t size() const { return i.size(); }
+  void reserve(std::size_t n) {
+    i.reserve(n), j.reserve(n), rest_length.reserve(n), cte.reserve(n), axial_stiffness.reserve(n);
+    bending_stiffness.reserve(n), torsion_stiffness.reserve(n), section_radius.reserve(n), axis.reserve(n);
+    broken.reserve(n), law.reserve(n);
+  }
 };
 
 /// Particle -> incident bonds, in compressed sparse row form. Entries of one particle are sorted by

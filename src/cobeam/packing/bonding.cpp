@@ -126,6 +126,7 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
   }
 
   Bonds& b = m.bonds;
+  b.reserve(bonded.size());  // push_back's doubling would leave up to twice the memory a 2 M model needs
   for (const auto& [i, j] : bonded) {
     const Vec3 d = p.position[j] - p.position[i];
     const double length = d.norm();

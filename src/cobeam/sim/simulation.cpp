@@ -26,6 +26,7 @@
 #include "cobeam/damage/spring_report.hpp"
 #include "cobeam/io/vtu_writer.hpp"
 #include "cobeam/measure/face_measure.hpp"
+#include "cobeam/model/memory_footprint.hpp"
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/measure/slice.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
@@ -329,6 +330,24 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     series.row(row);
   };
 
+  // The model's own arrays against the process's memory (the rest is set-up left-overs, the
+  // packing, and output buffers to come).
+  const MemoryFootprint footprint = memory_footprint(model);
+  const std::size_t rss_before_loop = current_rss_bytes();
+  log::info("memory: model {:.1f} MiB ({:.0f} B per particle, {:.0f} B per bond), process {:.1f} MiB now",
+            static_cast<double>(footprint.total()) / 1048576.0,
+            static_cast<double>(footprint.total()) / static_cast<double>(model.particles.size()),
+            static_cast<double>(footprint.total()) / static_cast<double>(std::max<std::size_t>(stats.bonds, 1)),
+            static_cast<double>(rss_before_loop) / 1048576.0);
+
+  // Where the loop's time goes: steps, series rows (energies, face measures), VTU frames.
+  double step_seconds = 0, series_seconds = 0, frame_seconds = 0;
+  auto timed = [](double& total, auto&& work) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    total += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+
   nlohmann::json loading;  // solver-specific part of summary.json
   std::optional<DamageProcess> damage;
   EnergyLedger ledger;
@@ -449,10 +468,11 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     frames.write(model, 0, 0.0, integrator.temperature_change());
     Progress progress(steps, s.progress);
     for (std::int64_t step = 1; step <= steps; ++step) {
-      integrator.step();
-      if (step % s.series_every == 0 || step == steps) observe_dynamics(step);
+      timed(step_seconds, [&] { integrator.step(); });
+      if (step % s.series_every == 0 || step == steps) timed(series_seconds, [&] { observe_dynamics(step); });
       if ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps)
-        if (frames.last_step() != step) frames.write(model, step, integrator.time(), integrator.temperature_change());
+        if (frames.last_step() != step)
+          timed(frame_seconds, [&] { frames.write(model, step, integrator.time(), integrator.temperature_change()); });
       progress.update(step, integrator.time());
     }
     ledger = integrator.ledger();
@@ -598,10 +618,31 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   summary["threads"] = thread_count();
   summary["wall_seconds"] = wall;
   summary["loop_seconds"] = loop_seconds;
+  summary["memory"] = {{"model_bytes", footprint.total()},
+                       {"particles_bytes", footprint.particles},
+                       {"bonds_bytes", footprint.bonds},
+                       {"incidence_bytes", footprint.incidence},
+                       {"springs_bytes", footprint.springs},
+                       {"model_bytes_per_particle", static_cast<double>(footprint.total()) /
+                                                        static_cast<double>(model.particles.size())},
+                       {"model_bytes_per_bond", static_cast<double>(footprint.total()) /
+                                                    static_cast<double>(std::max<std::size_t>(stats.bonds, 1))},
+                       {"rss_before_loop_bytes", rss_before_loop},
+                       {"peak_rss_bytes", peak_rss_bytes()}};
   if (s.solver == SolverKind::explicit_dynamics) {
+    // Time in the loop's parts (the loop's other seconds: the time-step estimate, set-up of the
+    // integrator, the first frame).
+    const double in_loop = step_seconds + series_seconds + frame_seconds;
+    summary["loop_timing"] = {{"step_seconds", step_seconds},
+                              {"series_seconds", series_seconds},
+                              {"frame_seconds", frame_seconds},
+                              {"output_fraction", in_loop > 0 ? (series_seconds + frame_seconds) / in_loop : 0.0}};
     summary["steps_per_second"] = loop_seconds > 0 ? static_cast<double>(steps) / loop_seconds : 0.0;
     summary["bond_steps_per_second"] =
         loop_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(stats.bonds) / loop_seconds : 0.0;
+    log::info("loop: {:.2f} s in steps, {:.2f} s in series rows, {:.2f} s in VTU frames ({:.1f} % output)",
+              step_seconds, series_seconds, frame_seconds,
+              100.0 * summary["loop_timing"]["output_fraction"].get<double>());
   }
   nlohmann::json final_state;
   final_state["temperature_change"] = temperature;

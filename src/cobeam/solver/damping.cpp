@@ -6,10 +6,11 @@
 namespace cobeam {
 namespace {
 
-// F_k <- F_k - beta |F_k| sign(v_k), per component.
+// F_k <- F_k - beta |F_k| sign(v_k), per component. The sign is computed without a branch: the
+// velocities' signs are random, and mispredicted branches made this pass cost more than a kick.
 inline void local_damp(Vec3& f, const Vec3& v, double beta) {
   for (int a = 0; a < 3; ++a) {
-    const double s = v[a] > 0 ? 1.0 : (v[a] < 0 ? -1.0 : 0.0);
+    const double s = static_cast<double>(v[a] > 0) - static_cast<double>(v[a] < 0);
     f[a] -= beta * std::abs(f[a]) * s;
   }
 }
