@@ -154,20 +154,8 @@ void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles
   const auto n = static_cast<std::ptrdiff_t>(particles.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t p = 0; p < n; ++p) {
-    Vec3 f = Vec3::Zero();
-    Vec3 m = Vec3::Zero();
-    for (std::uint32_t e = incidence.offsets[p]; e < incidence.offsets[p + 1]; ++e) {
-      const std::uint32_t k = incidence.bond[e];
-      if (incidence.is_i_end[e]) {
-        f += bonds.force_on_i[k];
-        m += bonds.moment_on_i[k];
-      } else {
-        f -= bonds.force_on_i[k];
-        m += bonds.moment_on_j[k];
-      }
-    }
-    particles.force[p] = f;
-    particles.torque[p] = m;
+    const auto k = static_cast<std::size_t>(p);
+    gather_particle(bonds, incidence, k, particles.force[k], particles.torque[k]);
   }
 }
 

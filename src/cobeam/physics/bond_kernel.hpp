@@ -15,6 +15,23 @@ struct BondKernelOptions {
 /// Evaluates every intact bond at the particles' current state.
 void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKernelOptions& options);
 
+/// Bond force and moment on particle p: its incident bonds' buffers summed in the incidence order.
+/// Every gather goes through this, so the same particle gets the same bits from each.
+inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
+  force.setZero();
+  moment.setZero();
+  for (std::uint32_t e = incidence.offsets[p]; e < incidence.offsets[p + 1]; ++e) {
+    const std::uint32_t k = incidence.bond[e];
+    if (incidence.is_i_end[e]) {
+      force += bonds.force_on_i[k];
+      moment += bonds.moment_on_i[k];
+    } else {
+      force -= bonds.force_on_i[k];
+      moment += bonds.moment_on_j[k];
+    }
+  }
+}
+
 /// Sums the per-bond buffers into Particles::force and Particles::torque (overwriting them), in
 /// the incidence order, so the result is the same bits for any thread count.
 void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles);

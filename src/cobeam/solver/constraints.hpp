@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cobeam/core/piecewise_linear.hpp"
+#include "cobeam/model/bonds.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/particles.hpp"
 
@@ -44,6 +45,9 @@ class Constraints {
   /// Support force on the sample from each face: minus the sum of the blocked components of the
   /// particles' current loads (call with the bond loads, before damping). Zero for free faces.
   void record_reactions(const Particles& particles);
+  /// The same from the per-bond buffers (each member's loads gathered again, the same bits as
+  /// gather_bond_loads gives it), for when the particles' loads are already damped.
+  void record_reactions(const Bonds& bonds, const Incidence& incidence);
   /// Zeroes the force and torque components the constraints block.
   void zero_blocked_loads(Particles& particles) const;
   const std::array<Vec3, 6>& reactions() const { return reactions_; }
@@ -52,6 +56,9 @@ class Constraints {
   std::uint8_t rotation_mask(std::size_t k) const { return rotation_mask_[k]; }
 
  private:
+  template <class ForceOf>
+  void record_reactions_from(ForceOf&& force_of);
+
   std::array<FaceSettings, 6> faces_;
   std::array<std::vector<std::uint32_t>, 6> members_;
   std::vector<std::uint32_t> constrained_;  // every particle with at least one blocked DOF

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "cobeam/physics/bond_kernel.hpp"
+
 namespace cobeam {
 namespace {
 
@@ -37,13 +39,23 @@ inline double damp_particle_energy(const Damping& damping, Particles& p, std::pt
 
 }  // namespace
 
-double apply_damping(const Damping& damping, Particles& p, double ledger_dt) {
-  if (damping.kind == DampingKind::none || damping.coefficient == 0) return 0.0;
+double gather_damped_bond_loads(const Bonds& bonds, const Incidence& incidence, const Damping& damping,
+                                Particles& p, double ledger_dt) {
   const auto n = static_cast<std::ptrdiff_t>(p.size());
+  if (damping.kind == DampingKind::none || damping.coefficient == 0) {
+    gather_bond_loads(bonds, incidence, p);
+    return 0.0;
+  }
   if (ledger_dt > 0)
-    return deterministic_sum(n, [&](std::ptrdiff_t k) { return damp_particle_energy(damping, p, k, ledger_dt); });
+    return deterministic_sum(n, [&](std::ptrdiff_t k) {
+      gather_particle(bonds, incidence, static_cast<std::size_t>(k), p.force[k], p.torque[k]);
+      return damp_particle_energy(damping, p, k, ledger_dt);
+    });
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t k = 0; k < n; ++k) damp_particle(damping, p, k);
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    gather_particle(bonds, incidence, static_cast<std::size_t>(k), p.force[k], p.torque[k]);
+    damp_particle(damping, p, k);
+  }
   return 0.0;
 }
 

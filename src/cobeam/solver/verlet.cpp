@@ -30,9 +30,11 @@ void VerletIntegrator::compute_loads(bool with_energy, bool accumulate) {
   if (track_energy_ && temperature != last_temperature_)
     ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_, dt_);
   last_temperature_ = temperature;
-  gather_bond_loads(model_.bonds, model_.incidence, p);
-  constraints_.record_reactions(p);
-  ledger_.damping_dissipation += apply_damping(damping_, p, track_energy_ && accumulate ? dt_ : 0.0);
+  // The reactions take the undamped bond loads, so they are gathered from the bond buffers; the
+  // particles get their loads gathered and damped in one pass.
+  constraints_.record_reactions(model_.bonds, model_.incidence);
+  ledger_.damping_dissipation += gather_damped_bond_loads(model_.bonds, model_.incidence, damping_, p,
+                                                          track_energy_ && accumulate ? dt_ : 0.0);
   constraints_.zero_blocked_loads(p);
 }
 
