@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -14,6 +15,33 @@ namespace {
 
 using namespace cobeam::config;
 namespace fs = std::filesystem;
+
+// The radius keys both generators read, under their own table: `table` is "packing.ls" or
+// "packing.fb", `label` starts each description, `distribution_note` ends the distribution's.
+void add_size_keys(Schema& s, const std::string& table, const std::string& label, const std::string& distribution_note) {
+  s.add(integer(table + ".particles", "", label + ": number of spheres").default_value(5000).range(2, 100000000));
+  s.add(choice(table + ".distribution", {"uniform", "monodisperse", "lognormal"},
+               label + ": radius distribution (" + distribution_note + ")")
+            .default_value("uniform"));
+  s.add(real(table + ".spread", "", label + ": uniform half-width, or sigma of ln R for lognormal")
+            .default_value(0.2)
+            .range_closed_open(0.0, 1.0));
+  s.add(real(table + ".target_fraction", "", label + ": stop at this packing fraction")
+            .default_value(0.6)
+            .range_open(0.0, 0.74));
+}
+
+/// The keys of add_size_keys into a generator's settings (LsSettings or FbSettings).
+template <class GeneratorSettings>
+void read_size_keys(const Config& c, const std::string& table, GeneratorSettings& out) {
+  out.particles = static_cast<std::size_t>(c.integer(table + ".particles"));
+  const std::string& dist = c.string(table + ".distribution");
+  out.distribution = dist == "monodisperse" ? RadiusDistribution::monodisperse
+                     : dist == "lognormal"  ? RadiusDistribution::lognormal
+                                            : RadiusDistribution::uniform;
+  out.spread = c.real(table + ".spread");
+  out.target_fraction = c.real(table + ".target_fraction");
+}
 
 Schema make_schema() {
   Schema s;
@@ -37,16 +65,7 @@ Schema make_schema() {
             .default_value(0.05)
             .range(0.0, 0.25));
   s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed").default_value(1).min(0));
-  s.add(integer("packing.ls.particles", "", "Lubachevsky-Stillinger: number of spheres").default_value(5000).range(2, 100000000));
-  s.add(choice("packing.ls.distribution", {"uniform", "monodisperse", "lognormal"},
-               "Lubachevsky-Stillinger: radius distribution (uniform in [1-spread, 1+spread] R)")
-            .default_value("uniform"));
-  s.add(real("packing.ls.spread", "", "Lubachevsky-Stillinger: uniform half-width, or sigma of ln R for lognormal")
-            .default_value(0.2)
-            .range_closed_open(0.0, 1.0));
-  s.add(real("packing.ls.target_fraction", "", "Lubachevsky-Stillinger: stop at this packing fraction")
-            .default_value(0.6)
-            .range_open(0.0, 0.74));
+  add_size_keys(s, "packing.ls", "Lubachevsky-Stillinger", "uniform in [1-spread, 1+spread] R");
   s.add(real("packing.ls.growth_rate", "", "Lubachevsky-Stillinger: dR/dt of a unit sphere over the thermal speed")
             .default_value(1e-2)
             .positive());
@@ -54,16 +73,7 @@ Schema make_schema() {
             .default_value(1e9)
             .positive());
   // [packing.fb]: its own table, so that each key names the one generator that reads it.
-  s.add(integer("packing.fb.particles", "", "Force-biased: number of spheres").default_value(5000).range(2, 100000000));
-  s.add(choice("packing.fb.distribution", {"uniform", "monodisperse", "lognormal"},
-               "Force-biased: radius distribution (as packing.ls.distribution; the same radii for the same seed)")
-            .default_value("uniform"));
-  s.add(real("packing.fb.spread", "", "Force-biased: uniform half-width, or sigma of ln R for lognormal")
-            .default_value(0.2)
-            .range_closed_open(0.0, 1.0));
-  s.add(real("packing.fb.target_fraction", "", "Force-biased: stop at this packing fraction")
-            .default_value(0.6)
-            .range_open(0.0, 0.74));
+  add_size_keys(s, "packing.fb", "Force-biased", "as packing.ls.distribution; the same radii for the same seed");
   s.add(real("packing.fb.initial_outer_fraction", "",
              "Force-biased: packing fraction of the outer (pushing) radii at the start; above the target")
             .default_value(0.8)
@@ -356,23 +366,11 @@ PackingSettings read_packing(const Config& c, Problems& problems) {
   out.simple_cubic = c.string("packing.lattice") == "simple_cubic";
   out.jitter = c.real("packing.jitter");
   out.seed = static_cast<std::uint64_t>(c.integer("packing.seed"));
-  out.ls.particles = static_cast<std::size_t>(c.integer("packing.ls.particles"));
-  const std::string& dist = c.string("packing.ls.distribution");
-  out.ls.distribution = dist == "monodisperse" ? RadiusDistribution::monodisperse
-                        : dist == "lognormal"  ? RadiusDistribution::lognormal
-                                               : RadiusDistribution::uniform;
-  out.ls.spread = c.real("packing.ls.spread");
-  out.ls.target_fraction = c.real("packing.ls.target_fraction");
+  read_size_keys(c, "packing.ls", out.ls);
   out.ls.growth_rate = c.real("packing.ls.growth_rate");
   out.ls.jamming_pressure = c.real("packing.ls.jamming_pressure");
   out.ls.periodic = false;  // walled: the boundary conditions need flat faces
-  out.fb.particles = static_cast<std::size_t>(c.integer("packing.fb.particles"));
-  const std::string& fb_dist = c.string("packing.fb.distribution");
-  out.fb.distribution = fb_dist == "monodisperse" ? RadiusDistribution::monodisperse
-                        : fb_dist == "lognormal"  ? RadiusDistribution::lognormal
-                                                  : RadiusDistribution::uniform;
-  out.fb.spread = c.real("packing.fb.spread");
-  out.fb.target_fraction = c.real("packing.fb.target_fraction");
+  read_size_keys(c, "packing.fb", out.fb);
   out.fb.initial_outer_fraction = c.real("packing.fb.initial_outer_fraction");
   out.fb.contraction = c.real("packing.fb.contraction");
   out.fb.max_iterations = c.integer("packing.fb.max_iterations");

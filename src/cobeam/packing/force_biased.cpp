@@ -135,10 +135,7 @@ void validate(const FbSettings& s) {
   if (!(s.contraction >= 1 && std::isfinite(s.contraction)))
     throw UserError(fmt::format("force-biased packing: the contraction {} must be >= 1", s.contraction));
   if (s.max_iterations < 0) throw UserError("force-biased packing: max_iterations must be >= 0 (0 = no limit)");
-  if (s.distribution == RadiusDistribution::uniform && !(s.spread >= 0 && s.spread < 1))
-    throw UserError(fmt::format("force-biased packing: a uniform spread {} must lie in [0, 1)", s.spread));
-  if (s.distribution == RadiusDistribution::lognormal && !(s.spread >= 0 && s.spread <= 1))
-    throw UserError(fmt::format("force-biased packing: a lognormal sigma {} must lie in [0, 1]", s.spread));
+  check_spread("force-biased packing", s.distribution, s.spread);
 }
 
 // Keeps the sphere of radius r inside the box (at the centre of an axis narrower than 2 r).

@@ -366,10 +366,7 @@ void Engine::validate() const {
   if (!(s.jamming_pressure > 1))
     throw UserError(fmt::format("LS packing: the jamming pressure {} must exceed 1", s.jamming_pressure));
   if (s.max_events < 0) throw UserError("LS packing: max_events must be >= 0 (0 = no limit)");
-  if (s.distribution == RadiusDistribution::uniform && !(s.spread >= 0 && s.spread < 1))
-    throw UserError(fmt::format("LS packing: a uniform spread {} must lie in [0, 1)", s.spread));
-  if (s.distribution == RadiusDistribution::lognormal && !(s.spread >= 0 && s.spread <= 1))
-    throw UserError(fmt::format("LS packing: a lognormal sigma {} must lie in [0, 1]", s.spread));
+  check_spread("LS packing", s.distribution, s.spread);
 }
 
 std::vector<double> Engine::draw_size_factors(Rng& rng) const {

@@ -1,6 +1,17 @@
 #include "cobeam/packing/size_factors.hpp"
 
+#include <fmt/format.h>
+
+#include "cobeam/core/error.hpp"
+
 namespace cobeam {
+
+void check_spread(const char* generator, RadiusDistribution distribution, double spread) {
+  if (distribution == RadiusDistribution::uniform && !(spread >= 0 && spread < 1))
+    throw UserError(fmt::format("{}: a uniform spread {} must lie in [0, 1)", generator, spread));
+  if (distribution == RadiusDistribution::lognormal && !(spread >= 0 && spread <= 1))
+    throw UserError(fmt::format("{}: a lognormal sigma {} must lie in [0, 1]", generator, spread));
+}
 
 std::vector<double> draw_size_factors(RadiusDistribution distribution, double spread, std::size_t n,
                                       PackingRng& rng) {

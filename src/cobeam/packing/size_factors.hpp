@@ -38,6 +38,10 @@ class PackingRng {
   bool has_spare_ = false;
 };
 
+/// Throws UserError, naming `generator`, when `spread` is outside its distribution's range: [0, 1)
+/// for uniform (a radius must stay positive), [0, 1] for lognormal's sigma.
+void check_spread(const char* generator, RadiusDistribution distribution, double spread);
+
 /// n size factors of `distribution` (spread as in RadiusDistribution), drawn in order from rng.
 std::vector<double> draw_size_factors(RadiusDistribution distribution, double spread, std::size_t n,
                                       PackingRng& rng);

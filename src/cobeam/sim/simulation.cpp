@@ -633,16 +633,16 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     // Time in the loop's parts (the loop's other seconds: the time-step estimate, set-up of the
     // integrator, the first frame).
     const double in_loop = step_seconds + series_seconds + frame_seconds;
+    const double output_fraction = in_loop > 0 ? (series_seconds + frame_seconds) / in_loop : 0.0;
     summary["loop_timing"] = {{"step_seconds", step_seconds},
                               {"series_seconds", series_seconds},
                               {"frame_seconds", frame_seconds},
-                              {"output_fraction", in_loop > 0 ? (series_seconds + frame_seconds) / in_loop : 0.0}};
+                              {"output_fraction", output_fraction}};
     summary["steps_per_second"] = loop_seconds > 0 ? static_cast<double>(steps) / loop_seconds : 0.0;
     summary["bond_steps_per_second"] =
         loop_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(stats.bonds) / loop_seconds : 0.0;
     log::info("loop: {:.2f} s in steps, {:.2f} s in series rows, {:.2f} s in VTU frames ({:.1f} % output)",
-              step_seconds, series_seconds, frame_seconds,
-              100.0 * summary["loop_timing"]["output_fraction"].get<double>());
+              step_seconds, series_seconds, frame_seconds, 100.0 * output_fraction);
   }
   nlohmann::json final_state;
   final_state["temperature_change"] = temperature;
