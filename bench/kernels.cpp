@@ -17,9 +17,9 @@
 //                         writes force_on_i, moment_on_i, moment_on_j                 =  72 B
 //              per particle reads position 24 + orientation 32                        =  56 B
 //   gather,    per bond   reads force_on_i, moment_on_i, moment_on_j (once, though force_on_i
-//                         is used by both ends) 72 + two incidence entries (bond 4 + is_i_end 1)
-//                         10                                                          =  82 B
-//              per particle reads offsets 4, writes force 24 + torque 24             =  52 B
+//                         is used by both ends) 72 + the j end's incidence entry 4       =  76 B
+//                         (a particle's i-end bonds are a contiguous range, not listed)
+//              per particle reads i_begin, j_offsets 8, writes force 24 + torque 24   =  56 B
 // Not counted: write-allocate reads of the written lines, re-reads of particles that fell out of
 // cache (both real DRAM traffic, so GB/s here is a lower bound of the bus's). The step reports
 // items only. The reference loops touch the same arrays, so they use the same model.
@@ -54,8 +54,8 @@ namespace {
 
 constexpr double bond_pass_bytes_per_bond = 74 + 72;
 constexpr double bond_pass_bytes_per_particle = 56;
-constexpr double gather_bytes_per_bond = 82;
-constexpr double gather_bytes_per_particle = 52;
+constexpr double gather_bytes_per_bond = 76;
+constexpr double gather_bytes_per_particle = 56;
 
 std::optional<Model> fixture;  // the deformed lattice, built once in main
 

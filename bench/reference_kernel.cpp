@@ -76,16 +76,15 @@ void reference_gather(const Bonds& b, const Incidence& incidence, Particles& p) 
   for (std::size_t q = 0; q < p.size(); ++q) {
     Vec3 f = Vec3::Zero();
     Vec3 m = Vec3::Zero();
-    for (std::uint32_t e = incidence.offsets[q]; e < incidence.offsets[q + 1]; ++e) {
-      const std::uint32_t k = incidence.bond[e];
-      if (incidence.is_i_end[e]) {
+    incidence.for_each(q, [&](std::uint32_t k, bool is_i_end) {
+      if (is_i_end) {
         f += b.force_on_i[k];
         m += b.moment_on_i[k];
       } else {
         f -= b.force_on_i[k];
         m += b.moment_on_j[k];
       }
-    }
+    });
     p.force[q] = f;
     p.torque[q] = m;
   }

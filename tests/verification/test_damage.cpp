@@ -108,8 +108,7 @@ TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
   // Every remaining live particle keeps a bond; every orphan has none.
   for (std::size_t q = 0; q < m.particles.size(); ++q) {
     bool intact = false;
-    for (std::uint32_t e = m.incidence.offsets[q]; e < m.incidence.offsets[q + 1]; ++e)
-      intact = intact || !m.bonds.broken[m.incidence.bond[e]];
+    m.incidence.for_each(q, [&](std::uint32_t k, bool) { intact = intact || !m.bonds.broken[k]; });
     if (m.particles.alive[q]) {
       EXPECT_TRUE(intact) << q;
     }

@@ -34,7 +34,7 @@ TEST(ZhouStress, HeatedHeldCubicLatticeIsHydrostatic) {
   const double tol = 8 * std::numeric_limits<double>::epsilon() / (alpha * dT) * std::abs(expected);
   int interior = 0;
   for (std::size_t i = 0; i < m.particles.size(); ++i) {
-    if (m.incidence.offsets[i + 1] - m.incidence.offsets[i] != 6) continue;
+    if (m.incidence.degree(i) != 6) continue;
     ++interior;
     EXPECT_LT((s.tensor[i] - expected * Mat3::Identity()).norm(), tol) << "particle " << i;
     EXPECT_NEAR(s.first_invariant[i], 3 * expected, 3 * tol);

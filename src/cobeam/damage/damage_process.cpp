@@ -22,9 +22,9 @@ DamageProcess::DamageProcess(Model& model, const DamageSettings& settings, Stres
 
 bool DamageProcess::has_intact_bond(std::uint32_t q) const {
   const Incidence& inc = model_.incidence;
-  for (std::uint32_t e = inc.offsets[q]; e < inc.offsets[q + 1]; ++e)
-    if (!model_.bonds.broken[inc.bond[e]]) return true;
-  return false;
+  bool intact = false;
+  inc.for_each(q, [&](std::uint32_t k, bool) { intact = intact || !model_.bonds.broken[k]; });
+  return intact;
 }
 
 void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress,
@@ -33,16 +33,15 @@ void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double t
   Bonds& b = model_.bonds;
   const Incidence& inc = model_.incidence;
   double released = 0.5 * (p.mass[q] * p.velocity[q].squaredNorm() + p.inertia[q] * p.angular_velocity[q].squaredNorm());
-  for (std::uint32_t e = inc.offsets[q]; e < inc.offsets[q + 1]; ++e) {
-    const std::uint32_t k = inc.bond[e];
-    if (b.broken[k]) continue;
+  inc.for_each(q, [&](std::uint32_t k, bool) {
+    if (b.broken[k]) return;
     released += bond_energy(p, b, model_.springs, k, temperature);
     if (b.law[k] == spring_law) spring_break_temperature_[model_.springs.index_of(k)] = temperature;
     b.broken[k] = 1;
     b.force_on_i[k].setZero();
     b.moment_on_i[k].setZero();
     b.moment_on_j[k].setZero();
-  }
+  });
   ledger_.removal_energy += released;
   p.alive[q] = 0;
   p.velocity[q].setZero();
@@ -119,10 +118,7 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
     for (std::uint32_t q = 0; q < p.size(); ++q)
       if (p.alive[q] && measure_[q] > settings_.removal.limit) over.push_back(q);
     for (std::uint32_t q : over) {
-      for (std::uint32_t e = inc.offsets[q]; e < inc.offsets[q + 1]; ++e) {
-        const std::uint32_t k = inc.bond[e];
-        candidates.push_back(b.i[k] == q ? b.j[k] : b.i[k]);
-      }
+      inc.for_each(q, [&](std::uint32_t k, bool is_i_end) { candidates.push_back(is_i_end ? b.j[k] : b.i[k]); });
       remove_particle(q, step, time, temperature, measure_[q], false);
     }
     changed = changed || !over.empty();

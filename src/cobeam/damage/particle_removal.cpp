@@ -20,11 +20,9 @@ void particle_stress_measure(const Model& m, const std::vector<double>& packing_
       continue;
     }
     double virial = 0;
-    for (std::uint32_t e = inc.offsets[q]; e < inc.offsets[q + 1]; ++e) {
-      const std::uint32_t k = inc.bond[e];
-      if (b.broken[k]) continue;
-      virial += (p.position[b.j[k]] - p.position[b.i[k]]).dot(b.force_on_i[k]);
-    }
+    inc.for_each(static_cast<std::size_t>(q), [&](std::uint32_t k, bool) {
+      if (!b.broken[k]) virial += (p.position[b.j[k]] - p.position[b.i[k]]).dot(b.force_on_i[k]);
+    });
     const double volume = 4.0 / 3.0 * pi * p.radius[q] * p.radius[q] * p.radius[q] / packing_fraction[q];
     out[q] = scale * virial / (2.0 * volume);
   }

@@ -60,7 +60,7 @@ ParticleStress zhou_particle_stress(const Model& m, StressVolume volume_rule) {
 #pragma omp parallel for schedule(static) if (np >= parallel_min_items())
   for (std::ptrdiff_t i = 0; i < np; ++i) {
     Mat3 sum = Mat3::Zero();
-    for (std::uint32_t e = m.incidence.offsets[i]; e < m.incidence.offsets[i + 1]; ++e) sum += dyad[m.incidence.bond[e]];
+    m.incidence.for_each(static_cast<std::size_t>(i), [&](std::uint32_t k, bool) { sum += dyad[k]; });
     const double volume = 4.0 / 3.0 * pi * std::pow(p.radius[i], 3) / phi[i];  // Omega_i
     const Mat3 sigma = sum / (2.0 * volume);
     const double trace = sigma.trace();

@@ -42,14 +42,28 @@ struct Bonds {
   }
 };
 
-/// Particle -> incident bonds, in compressed sparse row form. Entries of one particle are sorted by
-/// bond index, which fixes the summation order of the gather and makes it thread-count independent.
+/// Particle -> incident bonds. Bonds are sorted by i, so the bonds whose i end is particle p are
+/// the contiguous range i_begin[p] .. i_begin[p + 1]; the bonds whose j end it is are listed in
+/// compressed sparse row form. A j-end bond of p has i < p, so it precedes every i-end bond of p:
+/// "j ends, then i ends", each in increasing index, is the bond order. That fixes the summation
+/// order of the gather (thread-count independent) and lets it run without a branch per entry.
 struct Incidence {
-  std::vector<std::uint32_t> offsets;  // size n_particles + 1
-  std::vector<std::uint32_t> bond;     // bond index
-  std::vector<std::uint8_t> is_i_end;  // 1 if the particle is the bond's i end
+  std::vector<std::uint32_t> i_begin;    // size n_particles + 1
+  std::vector<std::uint32_t> j_offsets;  // size n_particles + 1
+  std::vector<std::uint32_t> j_bond;     // bond index, sorted per particle
 
+  /// Throws if the bonds are not sorted by i.
   static Incidence build(const Bonds& bonds, std::size_t n_particles);
+
+  std::size_t degree(std::size_t p) const {
+    return (i_begin[p + 1] - i_begin[p]) + (j_offsets[p + 1] - j_offsets[p]);
+  }
+  /// visit(bond, is_i_end) for the bonds of particle p, in bond order.
+  template <class Visit>
+  void for_each(std::size_t p, Visit&& visit) const {
+    for (std::uint32_t e = j_offsets[p]; e < j_offsets[p + 1]; ++e) visit(j_bond[e], false);
+    for (std::uint32_t k = i_begin[p]; k < i_begin[p + 1]; ++k) visit(k, true);
+  }
 };
 
 }  // namespace cobeam

@@ -164,7 +164,7 @@ BondingStats bonding_stats(const Model& model) {
   for (std::size_t k = 0; k < model.bonds.size(); ++k) s.bonds += model.bonds.broken[k] ? 0 : 1;
   s.coordination = n ? 2.0 * static_cast<double>(s.bonds) / static_cast<double>(n) : 0.0;
   for (std::size_t p = 0; p < n; ++p)
-    if (model.incidence.offsets[p + 1] == model.incidence.offsets[p]) ++s.isolated_particles;
+    if (model.incidence.degree(p) == 0) ++s.isolated_particles;
   return s;
 }
 

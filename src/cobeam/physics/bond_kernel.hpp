@@ -15,20 +15,21 @@ struct BondKernelOptions {
 /// Evaluates every intact bond at the particles' current state.
 void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKernelOptions& options);
 
-/// Bond force and moment on particle p: its incident bonds' buffers summed in the incidence order.
-/// Every gather goes through this, so the same particle gets the same bits from each.
+/// Bond force and moment on particle p: its incident bonds' buffers summed in bond order (j ends,
+/// then i ends; model/bonds.hpp). Every gather goes through this, so the same particle gets the
+/// same bits from each. Two loops instead of one with a test per entry: which end a particle is
+/// of a bond is random, and the mispredicted branch cost more than the sums.
 inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
   force.setZero();
   moment.setZero();
-  for (std::uint32_t e = incidence.offsets[p]; e < incidence.offsets[p + 1]; ++e) {
-    const std::uint32_t k = incidence.bond[e];
-    if (incidence.is_i_end[e]) {
-      force += bonds.force_on_i[k];
-      moment += bonds.moment_on_i[k];
-    } else {
-      force -= bonds.force_on_i[k];
-      moment += bonds.moment_on_j[k];
-    }
+  for (std::uint32_t e = incidence.j_offsets[p]; e < incidence.j_offsets[p + 1]; ++e) {
+    const std::uint32_t k = incidence.j_bond[e];
+    force -= bonds.force_on_i[k];
+    moment += bonds.moment_on_j[k];
+  }
+  for (std::uint32_t k = incidence.i_begin[p]; k < incidence.i_begin[p + 1]; ++k) {
+    force += bonds.force_on_i[k];
+    moment += bonds.moment_on_i[k];
   }
 }
 

@@ -17,7 +17,7 @@ BlockSparseMatrix assemble_lattice_stiffness(const Model& m, double rotation_sca
   a.row_start.assign(n + 1, 0);
   for (std::size_t k = 0; k < n; ++k) {
     std::size_t intact = 0;
-    for (std::uint32_t e = inc.offsets[k]; e < inc.offsets[k + 1]; ++e) intact += b.broken[inc.bond[e]] ? 0 : 1;
+    inc.for_each(k, [&](std::uint32_t bond, bool) { intact += b.broken[bond] ? 0 : 1; });
     a.row_start[k + 1] = a.row_start[k] + 1 + intact;  // the diagonal and one block per intact bond
   }
   a.column.resize(a.row_start.back());
@@ -31,11 +31,9 @@ BlockSparseMatrix assemble_lattice_stiffness(const Model& m, double rotation_sca
     for (std::ptrdiff_t r = 0; r < rows; ++r) {
       entries.clear();
       entries.emplace_back(static_cast<std::uint32_t>(r), 0u, std::uint8_t{2});
-      for (std::uint32_t e = inc.offsets[r]; e < inc.offsets[r + 1]; ++e) {
-        const std::uint32_t k = inc.bond[e];
-        if (b.broken[k]) continue;
-        entries.emplace_back(inc.is_i_end[e] ? b.j[k] : b.i[k], k, inc.is_i_end[e]);
-      }
+      inc.for_each(static_cast<std::size_t>(r), [&](std::uint32_t k, bool is_i_end) {
+        if (!b.broken[k]) entries.emplace_back(is_i_end ? b.j[k] : b.i[k], k, std::uint8_t{is_i_end});
+      });
       std::sort(entries.begin(), entries.end());
       std::size_t slot = a.row_start[r], diagonal = 0;
       for (const auto& entry : entries) {
