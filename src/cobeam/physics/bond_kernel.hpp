@@ -20,17 +20,20 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
 /// same bits from each. Two loops instead of one with a test per entry: which end a particle is
 /// of a bond is random, and the mispredicted branch cost more than the sums.
 inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
-  force.setZero();
-  moment.setZero();
+  // Sums in locals: written through the references, the loop would store every partial sum,
+  // since the compiler cannot rule out that they alias the buffers.
+  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
   for (std::uint32_t e = incidence.j_offsets[p]; e < incidence.j_offsets[p + 1]; ++e) {
     const std::uint32_t k = incidence.j_bond[e];
-    force -= bonds.force_on_i[k];
-    moment += bonds.moment_on_j[k];
+    f -= bonds.force_on_i[k];
+    m += bonds.moment_on_j[k];
   }
   for (std::uint32_t k = incidence.i_begin[p]; k < incidence.i_begin[p + 1]; ++k) {
-    force += bonds.force_on_i[k];
-    moment += bonds.moment_on_i[k];
+    f += bonds.force_on_i[k];
+    m += bonds.moment_on_i[k];
   }
+  force = f;
+  moment = m;
 }
 
 /// Sums the per-bond buffers into Particles::force and Particles::torque (overwriting them), in
