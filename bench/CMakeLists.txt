@@ -29,3 +29,8 @@ if(benchmark_FOUND)
 else()
   message(WARNING "bench/kernels needs Google Benchmark: apt-get install libbenchmark-dev (skipped)")
 endif()
+
+# Pass-by-pass timing of the explicit step on a large packing file (separate against fused loops).
+add_executable(step_passes step_passes.cpp)
+target_link_libraries(step_passes PRIVATE cobeam_lib)
+cobeam_set_warnings(step_passes)

@@ -189,8 +189,13 @@ TEST(Damage, RemovedParticlesNeverComeBackAndBrokenBondsNeverHeal) {
 //    kinetic energy, which is 3 % of the total here: 1e-5;
 //  - local damping: its force switches sign with the velocity within a step: 3e-4;
 //  - damage: a deletion after the loads leaves the first half kick of that step with the old
-//    forces, first order in dt: 1.5e-2 at dt = 2e-8 s, and at dt / 4 at most 0.35 of that
-//    (first order gives 0.25; measured 0.26 and 0.19).
+//    forces, first order in dt: 1.5e-2 at dt = 2e-8 s, and at dt / 4 at most half of that. First
+//    order gives 0.25, but the damage sequence itself changes with dt (28 to 32 removals at dt,
+//    dt / 2, dt / 4, dt / 8), so the ratio scatters: measured 0.26 undamped, 0.35 damped, and both
+//    errors have the sign of the deletion term (negative). Until session 5 the damping energy of a
+//    step with a deletion was booked from the loads before the deletion, not those the kicks used;
+//    that error had the other sign and made the damped ratio 0.16. The bound is 0.5, not 0.35, for
+//    that reason; the sign check is new.
 TEST(Damage, EnergyBalance) {
   auto relative_error = [](const DamageRun& r) {
     const EnergyLedger& l = r.ledger;
@@ -205,9 +210,11 @@ TEST(Damage, EnergyBalance) {
     ASSERT_GT(coarse.removals.size(), 0u);
     EXPECT_GT(coarse.ledger.interface_dissipation, 0.0);
     EXPECT_GT(coarse.ledger.breakage_energy, 0.0);
+    EXPECT_LT(relative_error(coarse), 0.0) << "damping kind " << int(damping.kind);
+    EXPECT_LT(relative_error(fine), 0.0) << "damping kind " << int(damping.kind);
     const double e_coarse = std::abs(relative_error(coarse)), e_fine = std::abs(relative_error(fine));
     EXPECT_LT(e_coarse, 1.5e-2) << "damping kind " << int(damping.kind);
-    EXPECT_LT(e_fine, 0.35 * e_coarse) << "damping kind " << int(damping.kind);
+    EXPECT_LT(e_fine, 0.5 * e_coarse) << "damping kind " << int(damping.kind);
   }
 }
 

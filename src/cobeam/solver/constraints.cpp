@@ -138,13 +138,4 @@ void Constraints::record_reactions(const Bonds& bonds, const Incidence& incidenc
   });
 }
 
-void Constraints::zero_blocked_loads(Particles& p) const {
-  for (std::uint32_t k : constrained_) {
-    for (int a = 0; a < 3; ++a) {
-      if (translation_mask_[k] & (1u << a)) p.force[k][a] = 0;
-      if (rotation_mask_[k] & (1u << a)) p.torque[k][a] = 0;
-    }
-  }
-}
-
 }  // namespace cobeam

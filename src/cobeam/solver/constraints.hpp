@@ -48,8 +48,16 @@ class Constraints {
   /// The same from the per-bond buffers (each member's loads gathered again, the same bits as
   /// gather_bond_loads gives it), for when the particles' loads are already damped.
   void record_reactions(const Bonds& bonds, const Incidence& incidence);
-  /// Zeroes the force and torque components the constraints block.
-  void zero_blocked_loads(Particles& particles) const;
+  /// Zeroes the force and torque components the constraints block on particle k (called per
+  /// particle from the integrator's fused loop; a free particle costs two byte loads).
+  void zero_blocked(std::size_t k, Vec3& force, Vec3& torque) const {
+    const std::uint8_t t = translation_mask_[k], r = rotation_mask_[k];
+    if ((t | r) == 0) return;
+    for (int a = 0; a < 3; ++a) {
+      if (t & (1u << a)) force[a] = 0;
+      if (r & (1u << a)) torque[a] = 0;
+    }
+  }
   const std::array<Vec3, 6>& reactions() const { return reactions_; }
   /// Bit a set: translation (rotation) of particle k along (about) axis a is blocked or prescribed.
   std::uint8_t translation_mask(std::size_t k) const { return translation_mask_[k]; }

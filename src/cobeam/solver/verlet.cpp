@@ -23,26 +23,12 @@ void VerletIntegrator::evaluate_bonds(double temperature, bool with_energy) {
   ledger_.breakage_energy += t.released;
 }
 
-void VerletIntegrator::compute_loads(bool with_energy, bool accumulate) {
-  Particles& p = model_.particles;
+void VerletIntegrator::evaluate_loads(bool with_energy) {
   const double temperature = temperature_.value(time_);
   evaluate_bonds(temperature, with_energy);
   if (track_energy_ && temperature != last_temperature_)
-    ledger_.thermal_work += thermal_work(p, model_.bonds, temperature, last_temperature_, dt_);
+    ledger_.thermal_work += thermal_work(model_.particles, model_.bonds, temperature, last_temperature_, dt_);
   last_temperature_ = temperature;
-  // The reactions take the undamped bond loads, so they are gathered from the bond buffers; the
-  // particles get their loads gathered and damped in one pass.
-  constraints_.record_reactions(model_.bonds, model_.incidence);
-  ledger_.damping_dissipation += gather_damped_bond_loads(model_.bonds, model_.incidence, damping_, p,
-                                                          track_energy_ && accumulate ? dt_ : 0.0);
-  constraints_.zero_blocked_loads(p);
-}
-
-void VerletIntegrator::initialise() {
-  constraints_.enforce_positions(model_.particles, time_);
-  constraints_.enforce_velocities(model_.particles, time_);
-  last_temperature_ = temperature_.value(time_);
-  compute_loads(false, false);
 }
 
 void VerletIntegrator::kick() {
@@ -54,12 +40,61 @@ void VerletIntegrator::kick() {
     p.velocity[k] += (half / p.mass[k]) * p.force[k];
     p.angular_velocity[k] += (half / p.inertia[k]) * p.torque[k];
   }
-  constraints_.enforce_velocities(p, time_);
+}
+
+template <bool Kick>
+void VerletIntegrator::finish_loads(bool accumulate) {
+  Particles& p = model_.particles;
+  // The reactions take the undamped bond loads, so they are gathered from the bond buffers.
+  constraints_.record_reactions(model_.bonds, model_.incidence);
+  gather_bond_loads(model_.bonds, model_.incidence, p);
+  // Damping, constraints and kick in a second pass rather than in the gather's: there they slowed
+  // the gather more than this pass costs (2 M silica: 37 + 13 ms against 58 ms in one loop; the
+  // gather's scattered loads then have fewer particles in flight). The blocked components are
+  // zeroed after the damping, so the ledger's formula sees the damped loads of a free particle.
+  const Damping damping = damping_;
+  const Constraints& constraints = constraints_;
+  const double half = 0.5 * dt_;
+  const bool book = accumulate && track_energy_ && damping.active();
+  auto finish = [&](std::size_t k) {
+    double taken = 0;
+    if (book)
+      taken = damp_particle_energy(damping, p, k, dt_);
+    else if (damping.active())
+      damp_particle(damping, p, k);
+    constraints.zero_blocked(k, p.force[k], p.torque[k]);
+    if constexpr (Kick) {
+      p.velocity[k] += (half / p.mass[k]) * p.force[k];
+      p.angular_velocity[k] += (half / p.inertia[k]) * p.torque[k];
+    }
+    return taken;
+  };
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
+  if (book) {
+    ledger_.damping_dissipation += deterministic_sum(n, [&](std::ptrdiff_t k) { return finish(static_cast<std::size_t>(k)); });
+  } else {
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+    for (std::ptrdiff_t k = 0; k < n; ++k) finish(static_cast<std::size_t>(k));
+  }
+  if constexpr (Kick) constraints_.enforce_velocities(p, time_);
+}
+
+void VerletIntegrator::initialise() {
+  constraints_.enforce_positions(model_.particles, time_);
+  constraints_.enforce_velocities(model_.particles, time_);
+  last_temperature_ = temperature_.value(time_);
+  evaluate_loads(false);
+  finish_loads<false>(false);
 }
 
 void VerletIntegrator::step() {
   Particles& p = model_.particles;
+  // The constrained velocity components are enforced before the first kick, not after it: the
+  // loads' blocked components are zero, so the kick leaves them as enforced (the same bits).
+  constraints_.enforce_velocities(p, time_);
   kick();
+  // The drift is its own loop: joined to the kick's it ran slower (2 M silica: 32 ms against
+  // 25 ms for both loops), as did every fused particle loop measured (bench/step_passes).
   const auto n = static_cast<std::ptrdiff_t>(p.size());
   const double dt = dt_;
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
@@ -70,9 +105,11 @@ void VerletIntegrator::step() {
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;  // no accumulated round-off in t
   constraints_.enforce_positions(p, time_);
-  compute_loads(false, true);
-  if (after_loads_ && after_loads_(steps_)) compute_loads(false, false);
-  kick();
+  evaluate_loads(false);
+  // The hook sees the bond loads before the particles gather them (it reads only the bonds), so
+  // after a change only the bond pass is repeated, and the damping sees the loads the kick uses.
+  if (after_loads_ && after_loads_(steps_)) evaluate_bonds(temperature_.value(time_), false);
+  finish_loads<true>(true);
 }
 
 double VerletIntegrator::elastic_energy() {

@@ -3,7 +3,8 @@
 // v += dt/2 F/m, w += dt/2 M/J; x += dt v, q = exp(dt w) q; loads; v += dt/2 F/m, w += dt/2 M/J.
 // Inertia is isotropic, so there is no gyroscopic term and the rotation update is exact for a
 // torque-free particle. The integrator owns no physics: it calls the bond kernel, the damping and
-// the constraints in that order.
+// the constraints in that order. A step makes five passes over memory: kick, drift, bond pass,
+// gather, and damping with the second kick (bench/step_passes times them, and the fused variants).
 #include <cstdint>
 #include <functional>
 
@@ -20,8 +21,9 @@ class VerletIntegrator {
   VerletIntegrator(Model& model, Constraints& constraints, Damping damping, PiecewiseLinear temperature_change,
                    double dt);
 
-  /// Called after the loads of every step, before the second kick. It may delete bonds or remove
-  /// particles (damage); returning true makes the integrator recompute the loads before the kick.
+  /// Called after the bond pass of every step, before the particles gather its loads (so it may
+  /// read the per-bond buffers, not Particles::force/torque). It may delete bonds or remove
+  /// particles (damage); returning true makes the integrator repeat the bond pass before the gather.
   using AfterLoads = std::function<bool(std::int64_t step)>;
   void set_after_loads(AfterLoads hook) { after_loads_ = std::move(hook); }
   /// Accumulate the energy ledger (thermal work and damping dissipation every step; costs a pass
@@ -43,11 +45,16 @@ class VerletIntegrator {
   double temperature_change() const { return temperature_.value(time_); }
 
  private:
-  // accumulate: add this evaluation's damping power x dt to the ledger (once per step).
-  void compute_loads(bool with_energy, bool accumulate);
   // The beam and spring passes into the per-bond buffers; spring dissipation and breakage to the ledger.
   void evaluate_bonds(double temperature, bool with_energy);
-  void kick();
+  // evaluate_bonds at the current time, and the thermal work since the last evaluation.
+  void evaluate_loads(bool with_energy);
+  // Reactions, the gather, then per particle: damping, blocked components zeroed and, with Kick,
+  // the second half kick (and the velocity constraints after it). accumulate: add this
+  // evaluation's damping power x dt to the ledger (once per step).
+  template <bool Kick>
+  void finish_loads(bool accumulate);
+  void kick();  // v += dt/2 F/m, w += dt/2 M/J
 
   Model& model_;
   Constraints& constraints_;
