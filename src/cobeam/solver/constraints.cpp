@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "cobeam/core/error.hpp"
-#include "cobeam/physics/bond_kernel.hpp"
 
 namespace cobeam {
 namespace {
@@ -110,32 +109,16 @@ void Constraints::enforce_positions(Particles& p, double time) const {
   }
 }
 
-template <class ForceOf>
-void Constraints::record_reactions_from(ForceOf&& force_of) {
+void Constraints::record_reactions(const Particles& p) {
   for (int f = 0; f < 6; ++f) {
     const auto& s = faces_[static_cast<std::size_t>(f)];
     Vec3 r = Vec3::Zero();
     const std::uint8_t bits = translation_bits(s, face_axis(f));
-    if (bits != 0)
-      for (std::uint32_t k : members_[static_cast<std::size_t>(f)]) {
-        const Vec3 force = force_of(k);
-        for (int a = 0; a < 3; ++a)
-          if (bits & (1u << a)) r[a] -= force[a];
-      }
+    for (std::uint32_t k : members_[static_cast<std::size_t>(f)])
+      for (int a = 0; a < 3; ++a)
+        if (bits & (1u << a)) r[a] -= p.force[k][a];
     reactions_[static_cast<std::size_t>(f)] = r;
   }
-}
-
-void Constraints::record_reactions(const Particles& p) {
-  record_reactions_from([&](std::uint32_t k) { return p.force[k]; });
-}
-
-void Constraints::record_reactions(const Bonds& bonds, const Incidence& incidence) {
-  record_reactions_from([&](std::uint32_t k) {
-    Vec3 force, moment;
-    gather_particle(bonds, incidence, k, force, moment);
-    return force;
-  });
 }
 
 }  // namespace cobeam

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "cobeam/core/piecewise_linear.hpp"
-#include "cobeam/model/bonds.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/particles.hpp"
 
@@ -45,11 +44,8 @@ class Constraints {
   /// Support force on the sample from each face: minus the sum of the blocked components of the
   /// particles' current loads (call with the bond loads, before damping). Zero for free faces.
   void record_reactions(const Particles& particles);
-  /// The same from the per-bond buffers (each member's loads gathered again, the same bits as
-  /// gather_bond_loads gives it), for when the particles' loads are already damped.
-  void record_reactions(const Bonds& bonds, const Incidence& incidence);
   /// Zeroes the force and torque components the constraints block on particle k (called per
-  /// particle from the integrator's fused loop; a free particle costs two byte loads).
+  /// particle from the integrator's damping-and-kick pass; a free particle costs two byte loads).
   void zero_blocked(std::size_t k, Vec3& force, Vec3& torque) const {
     const std::uint8_t t = translation_mask_[k], r = rotation_mask_[k];
     if ((t | r) == 0) return;
@@ -64,9 +60,6 @@ class Constraints {
   std::uint8_t rotation_mask(std::size_t k) const { return rotation_mask_[k]; }
 
  private:
-  template <class ForceOf>
-  void record_reactions_from(ForceOf&& force_of);
-
   std::array<FaceSettings, 6> faces_;
   std::array<std::vector<std::uint32_t>, 6> members_;
   std::vector<std::uint32_t> constrained_;  // every particle with at least one blocked DOF

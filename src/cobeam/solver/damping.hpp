@@ -2,7 +2,7 @@
 // Damping forces added to the bond forces of a particle (METHOD.md section 2). Local non-viscous
 // (Cundall) damping does not change static equilibria; global viscous damping resists uniform
 // motion, so it lags behind a thermal ramp (error ~ c / (omega_1^2 t_ramp)). Per particle, so that
-// the integrator applies them in the same pass as the gather and the kick (solver/verlet.cpp).
+// the integrator applies them in the same pass as the second kick (solver/verlet.cpp).
 #include <cmath>
 
 #include "cobeam/model/particles.hpp"

@@ -31,23 +31,27 @@ void VerletIntegrator::evaluate_loads(bool with_energy) {
   last_temperature_ = temperature;
 }
 
+namespace {
+// v += h F/m, w += h M/J for particle k: both kicks of the step.
+inline void kick_particle(Particles& p, std::size_t k, double h) {
+  p.velocity[k] += (h / p.mass[k]) * p.force[k];
+  p.angular_velocity[k] += (h / p.inertia[k]) * p.torque[k];
+}
+}  // namespace
+
 void VerletIntegrator::kick() {
   Particles& p = model_.particles;
   const double half = 0.5 * dt_;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    p.velocity[k] += (half / p.mass[k]) * p.force[k];
-    p.angular_velocity[k] += (half / p.inertia[k]) * p.torque[k];
-  }
+  for (std::ptrdiff_t k = 0; k < n; ++k) kick_particle(p, static_cast<std::size_t>(k), half);
 }
 
 template <bool Kick>
 void VerletIntegrator::finish_loads(bool accumulate) {
   Particles& p = model_.particles;
-  // The reactions take the undamped bond loads, so they are gathered from the bond buffers.
-  constraints_.record_reactions(model_.bonds, model_.incidence);
   gather_bond_loads(model_.bonds, model_.incidence, p);
+  constraints_.record_reactions(p);  // the undamped bond loads
   // Damping, constraints and kick in a second pass rather than in the gather's: there they slowed
   // the gather more than this pass costs (2 M silica: 37 + 13 ms against 58 ms in one loop; the
   // gather's scattered loads then have fewer particles in flight). The blocked components are
@@ -63,10 +67,7 @@ void VerletIntegrator::finish_loads(bool accumulate) {
     else if (damping.active())
       damp_particle(damping, p, k);
     constraints.zero_blocked(k, p.force[k], p.torque[k]);
-    if constexpr (Kick) {
-      p.velocity[k] += (half / p.mass[k]) * p.force[k];
-      p.angular_velocity[k] += (half / p.inertia[k]) * p.torque[k];
-    }
+    if constexpr (Kick) kick_particle(p, k, half);
     return taken;
   };
   const auto n = static_cast<std::ptrdiff_t>(p.size());

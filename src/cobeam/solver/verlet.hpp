@@ -49,7 +49,7 @@ class VerletIntegrator {
   void evaluate_bonds(double temperature, bool with_energy);
   // evaluate_bonds at the current time, and the thermal work since the last evaluation.
   void evaluate_loads(bool with_energy);
-  // Reactions, the gather, then per particle: damping, blocked components zeroed and, with Kick,
+  // The gather, the reactions, then per particle: damping, blocked components zeroed and, with Kick,
   // the second half kick (and the velocity constraints after it). accumulate: add this
   // evaluation's damping power x dt to the ledger (once per step).
   template <bool Kick>
