@@ -12,7 +12,8 @@
 //   gather+damp     the gather with local damping (0.5) in the same loop, as step() does
 // The loops here are copies of the integrator's, so that separate and fused can be timed in one
 // process; the "step" line is the production code.
-// Usage: step_passes PACKING [--rounds 7] [--coordination 6.2]
+// Usage: step_passes PACKING [--rounds 7] [--coordination 6.2] [--only PASS]
+//   (--only: just that pass, `rounds` times, for a sampling profiler: perf record -e cpu-clock)
 //   e.g. a 2 M packing: cobeam pack examples/01_silica_cte/case.toml --out fb2m.cbp
 //        --set 'packing.source="force_biased"' --set packing.fb.particles=2000000
 #include <algorithm>
@@ -106,16 +107,18 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: step_passes PACKING [--rounds R] [--coordination Z]\n");
+    std::fprintf(stderr, "usage: step_passes PACKING [--rounds R] [--coordination Z] [--only PASS]\n");
     return 2;
   }
   const std::string path = argv[1];
   int rounds = 7;
   double coordination = 6.2;
+  std::string only;  // run just this pass, `rounds` times (for a profiler)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--rounds") rounds = std::stoi(argv[a + 1]);
     else if (key == "--coordination") coordination = std::stod(argv[a + 1]);
+    else if (key == "--only") only = argv[a + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
@@ -171,6 +174,12 @@ int main(int argc, char** argv) {
   // Every pass starts from the same state (the particles and the bond buffers after the warm-up
   // steps), so that data-dependent costs (signs of velocities, angles) are those of a real step.
   // Each round starts one pass later, so that no pass always follows the same one.
+  if (!only.empty()) {
+    for (Pass& pass : passes)
+      if (pass.name == only)
+        for (int r = 0; r < rounds; ++r) pass.run();
+    return 0;
+  }
   const Particles particles0 = p;
   const Bonds bonds0 = m.bonds;
   for (int r = 0; r < rounds; ++r)

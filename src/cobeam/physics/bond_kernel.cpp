@@ -37,9 +37,13 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_
   if (with_energy) b.energy[k] = beam_energy(stiffness, strain);
 }
 
-// Built for AVX2+FMA and for the baseline x86-64; the loader picks the one the CPU runs.
+// Built for AVX-512 (x86-64-v4), AVX2+FMA (v3) and the baseline x86-64; the loader picks the one
+// the CPU runs. The v4 clone still uses 256-bit vectors (GCC's default tuning), but its 32
+// registers cut the lane loop's spills: 11 % less time than v3 for the M = 40 kernel on 2 threads
+// (median of 8 interleaved pairs, 2026-12-13). The clones' bits may differ from each other (FMA
+// contraction), never between thread counts: every thread runs the same clone.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COBEAM_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
+#define COBEAM_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
 #else
 #define COBEAM_KERNEL_CLONES
 #endif
