@@ -181,6 +181,73 @@ TEST(LatticeInvariants, DynamicRunIsBitIdenticalForOneAndTwoThreads) {
 #endif
 }
 
+// step(false) lets the last pass of a step do the next step's first half kick (saving a pass);
+// it must give the same bits as step(true). The run: random initial velocities, symmetric faces
+// x, y, z = 0, a prescribed displacement ramp on x = max (so the velocity constraints carry a
+// nonzero rate), local damping with the energy ledger on, and a temperature ramp; 300 steps, of
+// which every seventh and the last are observed. Compared after the run: positions, orientations,
+// velocities, angular velocities, loads, face reactions and the ledger. Tolerance: none (identical
+// bytes); the two kicks are the same arithmetic on the same loads, only in one pass instead of two.
+// Also checked: the kinetic energy is refused while the velocities are half a step ahead.
+TEST(LatticeInvariants, KickAheadGivesTheSameBits) {
+  Model initial = test::jittered_cube(kSide, 10);
+  const double dt = 0.5 * estimate_critical_time_step(initial).critical;
+  {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t k = 0; k < initial.particles.size(); ++k) {
+      initial.particles.velocity[k] = 1e-3 * Vec3(u(rng), u(rng), u(rng));
+      initial.particles.angular_velocity[k] = 1e-3 / initial.particles.radius[k] * Vec3(u(rng), u(rng), u(rng));
+    }
+  }
+  const FaceLayers layers = find_face_layers(initial.particles, initial.box, 2 * initial.particles.mean_radius());
+  const int steps = 300;
+  std::array<FaceSettings, 6> faces;
+  for (int f : {0, 2, 4}) faces[static_cast<std::size_t>(f)].kind = FaceKind::symmetric;
+  faces[1].kind = FaceKind::prescribed_displacement;
+  faces[1].displacement = PiecewiseLinear({0, steps * dt}, {0, 1e-4 * kSide});
+
+  struct Result {
+    Particles particles;
+    std::array<Vec3, 6> reactions;
+    EnergyLedger ledger;
+  };
+  auto run = [&](bool kick_ahead) {
+    Model m = initial;
+    Constraints constraints(faces, layers, m.particles.size());
+    VerletIntegrator integrator(m, constraints, {DampingKind::local, 0.3},
+                                PiecewiseLinear({0, steps * dt}, {0, 20.0}), dt);
+    integrator.track_energy(true);
+    integrator.initialise();
+    for (int s = 1; s <= steps; ++s) {
+      const bool observed = !kick_ahead || s % 7 == 0 || s == steps;
+      integrator.step(observed);
+      EXPECT_EQ(integrator.kicked_ahead(), !observed);
+      if (s == 1 && kick_ahead) {
+        EXPECT_THROW(static_cast<void>(integrator.kinetic_energy()), std::exception);
+      }
+    }
+    return Result{m.particles, constraints.reactions(), integrator.ledger()};
+  };
+  const Result plain = run(false);
+  const Result ahead = run(true);
+  double moved = 0;
+  for (std::size_t k = 0; k < plain.particles.size(); ++k)
+    moved = std::max(moved, (plain.particles.position[k] - initial.particles.position[k]).norm());
+  EXPECT_GT(moved, 1e-9);
+  EXPECT_GT(plain.ledger.damping_dissipation, 0.0);
+  EXPECT_NE(plain.ledger.thermal_work, 0.0);
+  EXPECT_TRUE(same_bits(plain.particles.position, ahead.particles.position));
+  EXPECT_TRUE(same_bits(plain.particles.orientation, ahead.particles.orientation));
+  EXPECT_TRUE(same_bits(plain.particles.velocity, ahead.particles.velocity));
+  EXPECT_TRUE(same_bits(plain.particles.angular_velocity, ahead.particles.angular_velocity));
+  EXPECT_TRUE(same_bits(plain.particles.force, ahead.particles.force));
+  EXPECT_TRUE(same_bits(plain.particles.torque, ahead.particles.torque));
+  EXPECT_EQ(std::memcmp(plain.reactions.data(), ahead.reactions.data(), sizeof(plain.reactions)), 0);
+  EXPECT_EQ(plain.ledger.damping_dissipation, ahead.ledger.damping_dissipation);
+  EXPECT_EQ(plain.ledger.thermal_work, ahead.ledger.thermal_work);
+}
+
 // Newton's third law with moment arms, on a lattice deformed at random (strain and rotation ~1e-2,
 // plus a temperature change). Each bond satisfies F_i + F_j = 0 exactly (the gather uses -F_i for
 // j) and M_i + M_j + d x F_j = 0 to round-off (the shear force is derived from moment balance with

@@ -128,7 +128,7 @@ struct DamageRun {
 };
 
 DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ramp_to = 400.0, bool with_damage = true,
-                     double dt = 2e-8) {
+                     double dt = 2e-8, bool kick_ahead = false) {
   Composite c = composite_cube();
   Model& m = c.model;
   DamageSettings settings;
@@ -153,7 +153,7 @@ DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ra
   r.initial = integrator.kinetic_energy() + integrator.elastic_energy();
   std::vector<std::uint8_t> alive = m.particles.alive, broken = m.bonds.broken;
   for (int s = 0; s < steps; ++s) {
-    integrator.step();
+    integrator.step(!kick_ahead || check_monotonic || s % 50 == 49 || s == steps - 1);
     if (check_monotonic) {
       for (std::size_t q = 0; q < alive.size(); ++q) EXPECT_LE(m.particles.alive[q], alive[q]) << "particle came back";
       for (std::size_t k = 0; k < broken.size(); ++k) EXPECT_GE(m.bonds.broken[k], broken[k]) << "bond healed";
@@ -216,6 +216,33 @@ TEST(Damage, EnergyBalance) {
     EXPECT_LT(e_coarse, 1.5e-2) << "damping kind " << int(damping.kind);
     EXPECT_LT(e_fine, 0.5 * e_coarse) << "damping kind " << int(damping.kind);
   }
+}
+
+// step(false) (the next first kick done in the step's last pass) with every damage mode active:
+// the hook runs between the bond pass and the gather, removes particles (zeroing their velocities)
+// and breaks bonds and springs; none of that may see a difference. Compared: the final positions,
+// energies, damage state and sequence, and the ledger, for identical bytes.
+TEST(Damage, KickAheadGivesTheSameBitsWithEveryModeActive) {
+  const Damping local{DampingKind::local, 0.3};
+  const DamageRun plain = run_damage(400, local, false, 400.0, true, 2e-8, false);
+  const DamageRun ahead = run_damage(400, local, false, 400.0, true, 2e-8, true);
+  ASSERT_GT(plain.removals.size(), 0u);
+  EXPECT_GT(plain.bonds_broken + plain.springs_broken, 0u);
+  EXPECT_TRUE(test::same_bits(plain.position, ahead.position));
+  EXPECT_TRUE(test::same_bits(plain.alive, ahead.alive));
+  EXPECT_TRUE(test::same_bits(plain.broken, ahead.broken));
+  ASSERT_EQ(plain.removals.size(), ahead.removals.size());
+  for (std::size_t k = 0; k < plain.removals.size(); ++k) {
+    EXPECT_EQ(plain.removals[k].id, ahead.removals[k].id);
+    EXPECT_EQ(plain.removals[k].step, ahead.removals[k].step);
+  }
+  EXPECT_EQ(plain.kinetic, ahead.kinetic);
+  EXPECT_EQ(plain.elastic, ahead.elastic);
+  EXPECT_EQ(plain.ledger.thermal_work, ahead.ledger.thermal_work);
+  EXPECT_EQ(plain.ledger.damping_dissipation, ahead.ledger.damping_dissipation);
+  EXPECT_EQ(plain.ledger.interface_dissipation, ahead.ledger.interface_dissipation);
+  EXPECT_EQ(plain.ledger.breakage_energy, ahead.ledger.breakage_energy);
+  EXPECT_EQ(plain.ledger.removal_energy, ahead.ledger.removal_energy);
 }
 
 #ifdef _OPENMP

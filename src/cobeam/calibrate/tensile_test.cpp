@@ -92,9 +92,10 @@ TensileResult tensile_test(const Model& original, int axis, const TensileOptions
   r.axis = axis;
   const auto ramp_steps = static_cast<std::int64_t>(std::ceil(ramp_time / dt));
   for (std::int64_t step = 1; step <= o.max_steps; ++step) {
-    integrator.step();
+    const bool check = step > ramp_steps && step % o.check_every == 0;
+    integrator.step(check || step == o.max_steps);
     r.steps = step;
-    if (step > ramp_steps && step % o.check_every == 0) {
+    if (check) {
       r.residual = residual_measure(m);
       if (r.residual < o.residual_tolerance) {
         r.converged = true;

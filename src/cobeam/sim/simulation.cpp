@@ -468,11 +468,13 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     frames.write(model, 0, 0.0, integrator.temperature_change());
     Progress progress(steps, s.progress);
     for (std::int64_t step = 1; step <= steps; ++step) {
-      timed(step_seconds, [&] { integrator.step(); });
-      if (step % s.series_every == 0 || step == steps) timed(series_seconds, [&] { observe_dynamics(step); });
-      if ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps)
-        if (frames.last_step() != step)
-          timed(frame_seconds, [&] { frames.write(model, step, integrator.time(), integrator.temperature_change()); });
+      const bool series_due = step % s.series_every == 0 || step == steps;
+      const bool frame_due = ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps) && frames.last_step() != step;
+      // Between two unobserved steps the integrator may run the next first kick early (same bits).
+      timed(step_seconds, [&] { integrator.step(series_due || frame_due); });
+      if (series_due) timed(series_seconds, [&] { observe_dynamics(step); });
+      if (frame_due)
+        timed(frame_seconds, [&] { frames.write(model, step, integrator.time(), integrator.temperature_change()); });
       progress.update(step, integrator.time());
     }
     ledger = integrator.ledger();

@@ -47,7 +47,7 @@ void VerletIntegrator::kick() {
   for (std::ptrdiff_t k = 0; k < n; ++k) kick_particle(p, static_cast<std::size_t>(k), half);
 }
 
-template <bool Kick>
+template <int Kicks>
 void VerletIntegrator::finish_loads(bool accumulate) {
   Particles& p = model_.particles;
   gather_bond_loads(model_.bonds, model_.incidence, p);
@@ -67,7 +67,8 @@ void VerletIntegrator::finish_loads(bool accumulate) {
     else if (damping.active())
       damp_particle(damping, p, k);
     constraints.zero_blocked(k, p.force[k], p.torque[k]);
-    if constexpr (Kick) kick_particle(p, k, half);
+    // Kicks = 2: the next step's first half kick too, from the same loads (kick_ahead()).
+    for (int n = 0; n < Kicks; ++n) kick_particle(p, k, half);
     return taken;
   };
   const auto n = static_cast<std::ptrdiff_t>(p.size());
@@ -77,7 +78,8 @@ void VerletIntegrator::finish_loads(bool accumulate) {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::ptrdiff_t k = 0; k < n; ++k) finish(static_cast<std::size_t>(k));
   }
-  if constexpr (Kick) constraints_.enforce_velocities(p, time_);
+  if constexpr (Kicks > 0) constraints_.enforce_velocities(p, time_);
+  kicked_ahead_ = Kicks == 2;
 }
 
 void VerletIntegrator::initialise() {
@@ -85,15 +87,18 @@ void VerletIntegrator::initialise() {
   constraints_.enforce_velocities(model_.particles, time_);
   last_temperature_ = temperature_.value(time_);
   evaluate_loads(false);
-  finish_loads<false>(false);
+  finish_loads<0>(false);
 }
 
-void VerletIntegrator::step() {
+void VerletIntegrator::step(bool observed_after) {
   Particles& p = model_.particles;
   // The constrained velocity components are enforced before the first kick, not after it: the
-  // loads' blocked components are zero, so the kick leaves them as enforced (the same bits).
-  constraints_.enforce_velocities(p, time_);
-  kick();
+  // loads' blocked components are zero, so the kick leaves them as enforced (the same bits). After
+  // a kick ahead the last pass has done both, at this same time.
+  if (!kicked_ahead_) {
+    constraints_.enforce_velocities(p, time_);
+    kick();
+  }
   // The drift is its own loop: joined to the kick's it ran slower (2 M silica: 32 ms against
   // 25 ms for both loops), as did every fused particle loop measured (bench/step_passes).
   const auto n = static_cast<std::ptrdiff_t>(p.size());
@@ -110,7 +115,10 @@ void VerletIntegrator::step() {
   // The hook sees the bond loads before the particles gather them (it reads only the bonds), so
   // after a change only the bond pass is repeated, and the damping sees the loads the kick uses.
   if (after_loads_ && after_loads_(steps_)) evaluate_bonds(temperature_.value(time_), false);
-  finish_loads<true>(true);
+  if (observed_after)
+    finish_loads<1>(true);
+  else
+    finish_loads<2>(true);
 }
 
 double VerletIntegrator::elastic_energy() {
@@ -120,6 +128,7 @@ double VerletIntegrator::elastic_energy() {
 }
 
 double VerletIntegrator::kinetic_energy() const {
+  COBEAM_VERIFY(!kicked_ahead_, "kinetic energy asked for after step(false): the velocities are half a step ahead");
   const Particles& p = model_.particles;
   double e = 0;
   for (std::size_t k = 0; k < p.size(); ++k)

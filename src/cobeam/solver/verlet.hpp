@@ -4,7 +4,9 @@
 // Inertia is isotropic, so there is no gyroscopic term and the rotation update is exact for a
 // torque-free particle. The integrator owns no physics: it calls the bond kernel, the damping and
 // the constraints in that order. A step makes five passes over memory: kick, drift, bond pass,
-// gather, and damping with the second kick (bench/step_passes times them, and the fused variants).
+// gather, and damping with the second kick (bench/step_passes times them, and the fused variants);
+// four when the caller does not look at the state between two steps (step(false)), since the
+// next step's first kick then joins the last pass.
 #include <cstdint>
 #include <functional>
 
@@ -34,7 +36,12 @@ class VerletIntegrator {
 
   /// Loads at the current state; call once before the first step.
   void initialise();
-  void step();
+  /// One step. observed_after = false promises that nothing looks at the particles (velocities,
+  /// loads, positions) before the next step(): this step's last pass then also does the next
+  /// step's first half kick, from the same loads, which saves a pass over the particles and gives
+  /// the same bits. The velocities are left half a step ahead until a step(true).
+  void step(bool observed_after = true);
+  bool kicked_ahead() const { return kicked_ahead_; }
   /// Recomputes bond loads with energies at the current state (for output; does not advance).
   double elastic_energy();
   double kinetic_energy() const;
@@ -49,10 +56,10 @@ class VerletIntegrator {
   void evaluate_bonds(double temperature, bool with_energy);
   // evaluate_bonds at the current time, and the thermal work since the last evaluation.
   void evaluate_loads(bool with_energy);
-  // The gather, the reactions, then per particle: damping, blocked components zeroed and, with Kick,
-  // the second half kick (and the velocity constraints after it). accumulate: add this
-  // evaluation's damping power x dt to the ledger (once per step).
-  template <bool Kick>
+  // The gather, the reactions, then per particle: damping, blocked components zeroed and Kicks
+  // half kicks (1: the step's second; 2: and the next step's first), then the velocity
+  // constraints. accumulate: add this evaluation's damping power x dt to the ledger (once per step).
+  template <int Kicks>
   void finish_loads(bool accumulate);
   void kick();  // v += dt/2 F/m, w += dt/2 M/J
 
@@ -67,6 +74,7 @@ class VerletIntegrator {
   bool track_energy_ = false;
   EnergyLedger ledger_;
   double last_temperature_ = 0;  // dT of the last force evaluation
+  bool kicked_ahead_ = false;    // the next step's first half kick is done (step(false))
 };
 
 }  // namespace cobeam
