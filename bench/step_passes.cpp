@@ -3,6 +3,8 @@
 // then, in interleaved rounds so that the machine's drift hits every variant alike, the median
 // seconds of:
 //   step            VerletIntegrator::step() (local damping 0.5, free faces, dT ramp)
+//   10 steps / 10   ten step()s, per step
+//   ahead 10 / 10   ten steps of which the first nine are step(false), per step
 //   bond pass       compute_bond_loads
 //   gather          gather_bond_loads
 //   kick | drift    the first half kick and the drift as two loops (cobeam until session 5)
@@ -12,8 +14,9 @@
 //   gather+damp     the gather with local damping (0.5) in the same loop, as step() does
 // The loops here are copies of the integrator's, so that separate and fused can be timed in one
 // process; the "step" line is the production code.
-// Usage: step_passes PACKING [--rounds 7] [--coordination 6.2] [--only PASS]
-//   (--only: just that pass, `rounds` times, for a sampling profiler: perf record -e cpu-clock)
+// Usage: step_passes PACKING [--rounds 7] [--coordination 6.2] [--only PASS,PASS...]
+//   (--only: time just those passes; with one pass, also a workload for a sampling profiler:
+//   perf record -e cpu-clock)
 //   e.g. a 2 M packing: cobeam pack examples/01_silica_cte/case.toml --out fb2m.cbp
 //        --set 'packing.source="force_biased"' --set packing.fb.particles=2000000
 #include <algorithm>
@@ -47,7 +50,7 @@ void drift(Particles& p, double dt) {
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     p.position[k] += dt * p.velocity[k];
-    p.orientation[k] = (quat_from_rotation_vector(dt * p.angular_velocity[k]) * p.orientation[k]).normalized();
+    p.orientation[k] = turned(p.orientation[k], dt * p.angular_velocity[k]);
   }
 }
 
@@ -59,7 +62,7 @@ void kick_drift(Particles& p, double dt) {
     p.velocity[k] += (half / p.mass[k]) * p.force[k];
     p.angular_velocity[k] += (half / p.inertia[k]) * p.torque[k];
     p.position[k] += dt * p.velocity[k];
-    p.orientation[k] = (quat_from_rotation_vector(dt * p.angular_velocity[k]) * p.orientation[k]).normalized();
+    p.orientation[k] = turned(p.orientation[k], dt * p.angular_velocity[k]);
   }
 }
 
@@ -107,13 +110,13 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: step_passes PACKING [--rounds R] [--coordination Z] [--only PASS]\n");
+    std::fprintf(stderr, "usage: step_passes PACKING [--rounds R] [--coordination Z] [--only PASS,...]\n");
     return 2;
   }
   const std::string path = argv[1];
   int rounds = 7;
   double coordination = 6.2;
-  std::string only;  // run just this pass, `rounds` times (for a profiler)
+  std::string only;  // time only these passes (comma-separated names)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--rounds") rounds = std::stoi(argv[a + 1]);
@@ -149,10 +152,17 @@ int main(int argc, char** argv) {
     const char* name;
     std::function<void()> run;
     std::vector<double> seconds;
+    int calls = 1;  // steps per run: the figures are per step
   };
   const double half = 0.5 * dt;
   std::vector<Pass> passes = {
       {"step", [&] { integrator.step(); }, {}},
+      {"10 steps / 10", [&] {
+         for (int k = 0; k < 10; ++k) integrator.step();
+       }, {}, 10},
+      {"ahead 10 / 10", [&] {  // 9 steps with the next first kick joined to the last pass
+         for (int k = 0; k < 10; ++k) integrator.step(k == 9);
+       }, {}, 10},
       {"step's passes", [&] {
          kick(p, half), drift(p, dt);
          compute_bond_loads(p, m.bonds, {10.0, false});
@@ -162,6 +172,8 @@ int main(int argc, char** argv) {
       {"bond pass", [&] { compute_bond_loads(p, m.bonds, {10.0, false}); }, {}},
       {"gather", [&] { gather_bond_loads(m.bonds, m.incidence, p); }, {}},
       {"kick | drift", [&] { kick(p, half), drift(p, dt); }, {}},
+      {"kick", [&] { kick(p, half); }, {}},
+      {"drift", [&] { drift(p, dt); }, {}},
       {"kick+drift", [&] { kick_drift(p, dt); }, {}},
       {"gather | kick", [&] { gather_bond_loads(m.bonds, m.incidence, p), kick(p, half); }, {}},
       {"gather+kick", [&] { gather_kick(m, p, half); }, {}},
@@ -174,11 +186,18 @@ int main(int argc, char** argv) {
   // Every pass starts from the same state (the particles and the bond buffers after the warm-up
   // steps), so that data-dependent costs (signs of velocities, angles) are those of a real step.
   // Each round starts one pass later, so that no pass always follows the same one.
-  if (!only.empty()) {
-    for (Pass& pass : passes)
-      if (pass.name == only)
-        for (int r = 0; r < rounds; ++r) pass.run();
-    return 0;
+  if (!only.empty()) {  // keep the passes named in the comma-separated list
+    std::vector<std::string> names;
+    for (std::size_t at = 0; at <= only.size();) {
+      const std::size_t comma = std::min(only.find(',', at), only.size());
+      names.push_back(only.substr(at, comma - at));
+      at = comma + 1;
+    }
+    std::erase_if(passes, [&](const Pass& pass) { return std::find(names.begin(), names.end(), pass.name) == names.end(); });
+    if (passes.empty()) {
+      std::fprintf(stderr, "--only %s: no such pass\n", only.c_str());
+      return 2;
+    }
   }
   const Particles particles0 = p;
   const Bonds bonds0 = m.bonds;
@@ -191,7 +210,7 @@ int main(int argc, char** argv) {
       m.bonds.moment_on_j = bonds0.moment_on_j;
       const double t0 = bench::now();
       pass.run();
-      pass.seconds.push_back(bench::now() - t0);
+      pass.seconds.push_back((bench::now() - t0) / pass.calls);
     }
   for (const Pass& pass : passes)
     std::printf("%-14s %9.4f s   %6.2f ns/bond\n", pass.name, median(pass.seconds),

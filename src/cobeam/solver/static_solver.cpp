@@ -91,7 +91,7 @@ void move_particles(Particles& p, double scale, const Vector& delta) {
       p.position[kk] += delta.segment<3>(6 * k);
       const Vec3 theta = delta.segment<3>(6 * k + 3) / scale;
       if (theta.squaredNorm() > 0)
-        p.orientation[kk] = (quat_from_rotation_vector(theta) * p.orientation[kk]).normalized();
+        p.orientation[kk] = turned(p.orientation[kk], theta);
     }
   });
 }

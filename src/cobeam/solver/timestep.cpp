@@ -29,7 +29,7 @@ void loads_at(Model& m, const Particles& reference, const Mode& mode, double h, 
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     work.position[k] = reference.position[k] + h * mode.u[k];
-    work.orientation[k] = (quat_from_rotation_vector(h * mode.theta[k]) * reference.orientation[k]).normalized();
+    work.orientation[k] = turned(reference.orientation[k], h * mode.theta[k]);
   }
   compute_bond_loads(work, m.bonds, {});
   gather_bond_loads(m.bonds, m.incidence, work);

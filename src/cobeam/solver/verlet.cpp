@@ -32,10 +32,20 @@ void VerletIntegrator::evaluate_loads(bool with_energy) {
 }
 
 namespace {
-// v += h F/m, w += h M/J for particle k: both kicks of the step.
+// v += h F/m, w += h M/J for particle k, `times` times over (each sum rounded on its own, as in
+// separate kicks): every kick of the step. The increments are computed once, in locals: through
+// the particle arrays the compiler would reload and divide again after each store.
+template <int Times = 1>
 inline void kick_particle(Particles& p, std::size_t k, double h) {
-  p.velocity[k] += (h / p.mass[k]) * p.force[k];
-  p.angular_velocity[k] += (h / p.inertia[k]) * p.torque[k];
+  const Vec3 dv = (h / p.mass[k]) * p.force[k];
+  const Vec3 dw = (h / p.inertia[k]) * p.torque[k];
+  Vec3 v = p.velocity[k], w = p.angular_velocity[k];
+  for (int n = 0; n < Times; ++n) {
+    v += dv;
+    w += dw;
+  }
+  p.velocity[k] = v;
+  p.angular_velocity[k] = w;
 }
 }  // namespace
 
@@ -67,8 +77,8 @@ void VerletIntegrator::finish_loads(bool accumulate) {
     else if (damping.active())
       damp_particle(damping, p, k);
     constraints.zero_blocked(k, p.force[k], p.torque[k]);
-    // Kicks = 2: the next step's first half kick too, from the same loads (kick_ahead()).
-    for (int n = 0; n < Kicks; ++n) kick_particle(p, k, half);
+    // Kicks = 2: the next step's first half kick too, from the same loads (step(false)).
+    if constexpr (Kicks > 0) kick_particle<Kicks>(p, k, half);
     return taken;
   };
   const auto n = static_cast<std::ptrdiff_t>(p.size());
@@ -106,7 +116,7 @@ void VerletIntegrator::step(bool observed_after) {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     p.position[k] += dt * p.velocity[k];
-    p.orientation[k] = (quat_from_rotation_vector(dt * p.angular_velocity[k]) * p.orientation[k]).normalized();
+    p.orientation[k] = turned(p.orientation[k], dt * p.angular_velocity[k]);
   }
   ++steps_;
   time_ = static_cast<double>(steps_) * dt_;  // no accumulated round-off in t
