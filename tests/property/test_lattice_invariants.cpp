@@ -57,6 +57,17 @@ Deformation random_deformation(std::size_t n, double radius, double strain, doub
   return d;
 }
 
+/// Random velocities (up to 1e-3 m/s per component) and angular velocities (up to 1e-3 m/s at the
+/// surface), from a fixed seed.
+void give_random_velocities(Particles& p, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.velocity[k] = 1e-3 * Vec3(u(rng), u(rng), u(rng));
+    p.angular_velocity[k] = 1e-3 / p.radius[k] * Vec3(u(rng), u(rng), u(rng));
+  }
+}
+
 /// Applies deformation entry `source[k]` to particle k (identity map when `source` is empty).
 void deform(Particles& p, const Deformation& d, const std::vector<std::size_t>& source = {}) {
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -138,14 +149,7 @@ TEST(LatticeInvariants, DynamicRunIsBitIdenticalForOneAndTwoThreads) {
   Model initial = test::jittered_cube(kSide, 12);
   ASSERT_GT(initial.particles.size(), 800u);
   const double dt = 0.5 * estimate_critical_time_step(initial).critical;
-  {
-    std::mt19937_64 rng(5);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (std::size_t k = 0; k < initial.particles.size(); ++k) {
-      initial.particles.velocity[k] = 1e-3 * Vec3(u(rng), u(rng), u(rng));
-      initial.particles.angular_velocity[k] = 1e-3 / initial.particles.radius[k] * Vec3(u(rng), u(rng), u(rng));
-    }
-  }
+  give_random_velocities(initial.particles, 5);
   const FaceLayers layers = find_face_layers(initial.particles, initial.box, 2 * initial.particles.mean_radius());
   std::array<FaceSettings, 6> faces;
   for (int f : {0, 2, 4}) faces[static_cast<std::size_t>(f)].kind = FaceKind::symmetric;
@@ -192,14 +196,7 @@ TEST(LatticeInvariants, DynamicRunIsBitIdenticalForOneAndTwoThreads) {
 TEST(LatticeInvariants, KickAheadGivesTheSameBits) {
   Model initial = test::jittered_cube(kSide, 10);
   const double dt = 0.5 * estimate_critical_time_step(initial).critical;
-  {
-    std::mt19937_64 rng(9);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (std::size_t k = 0; k < initial.particles.size(); ++k) {
-      initial.particles.velocity[k] = 1e-3 * Vec3(u(rng), u(rng), u(rng));
-      initial.particles.angular_velocity[k] = 1e-3 / initial.particles.radius[k] * Vec3(u(rng), u(rng), u(rng));
-    }
-  }
+  give_random_velocities(initial.particles, 9);
   const FaceLayers layers = find_face_layers(initial.particles, initial.box, 2 * initial.particles.mean_radius());
   const int steps = 300;
   std::array<FaceSettings, 6> faces;

@@ -218,6 +218,26 @@ TEST(Damage, EnergyBalance) {
   }
 }
 
+// Two runs that must be the same bytes: positions, damage state, the removal sequence and the
+// whole ledger.
+void expect_same_run(const DamageRun& a, const DamageRun& b) {
+  EXPECT_TRUE(test::same_bits(a.position, b.position));
+  EXPECT_TRUE(test::same_bits(a.alive, b.alive));
+  EXPECT_TRUE(test::same_bits(a.broken, b.broken));
+  ASSERT_EQ(a.removals.size(), b.removals.size());
+  for (std::size_t k = 0; k < a.removals.size(); ++k) {
+    EXPECT_EQ(a.removals[k].id, b.removals[k].id);
+    EXPECT_EQ(a.removals[k].step, b.removals[k].step);
+  }
+  EXPECT_EQ(a.kinetic, b.kinetic);
+  EXPECT_EQ(a.elastic, b.elastic);
+  EXPECT_EQ(a.ledger.thermal_work, b.ledger.thermal_work);
+  EXPECT_EQ(a.ledger.damping_dissipation, b.ledger.damping_dissipation);
+  EXPECT_EQ(a.ledger.interface_dissipation, b.ledger.interface_dissipation);
+  EXPECT_EQ(a.ledger.breakage_energy, b.ledger.breakage_energy);
+  EXPECT_EQ(a.ledger.removal_energy, b.ledger.removal_energy);
+}
+
 // step(false) (the next first kick done in the step's last pass) with every damage mode active:
 // the hook runs between the bond pass and the gather, removes particles (zeroing their velocities)
 // and breaks bonds and springs; none of that may see a difference. Compared: the final positions,
@@ -228,21 +248,7 @@ TEST(Damage, KickAheadGivesTheSameBitsWithEveryModeActive) {
   const DamageRun ahead = run_damage(400, local, false, 400.0, true, 2e-8, true);
   ASSERT_GT(plain.removals.size(), 0u);
   EXPECT_GT(plain.bonds_broken + plain.springs_broken, 0u);
-  EXPECT_TRUE(test::same_bits(plain.position, ahead.position));
-  EXPECT_TRUE(test::same_bits(plain.alive, ahead.alive));
-  EXPECT_TRUE(test::same_bits(plain.broken, ahead.broken));
-  ASSERT_EQ(plain.removals.size(), ahead.removals.size());
-  for (std::size_t k = 0; k < plain.removals.size(); ++k) {
-    EXPECT_EQ(plain.removals[k].id, ahead.removals[k].id);
-    EXPECT_EQ(plain.removals[k].step, ahead.removals[k].step);
-  }
-  EXPECT_EQ(plain.kinetic, ahead.kinetic);
-  EXPECT_EQ(plain.elastic, ahead.elastic);
-  EXPECT_EQ(plain.ledger.thermal_work, ahead.ledger.thermal_work);
-  EXPECT_EQ(plain.ledger.damping_dissipation, ahead.ledger.damping_dissipation);
-  EXPECT_EQ(plain.ledger.interface_dissipation, ahead.ledger.interface_dissipation);
-  EXPECT_EQ(plain.ledger.breakage_energy, ahead.ledger.breakage_energy);
-  EXPECT_EQ(plain.ledger.removal_energy, ahead.ledger.removal_energy);
+  expect_same_run(plain, ahead);
 }
 
 #ifdef _OPENMP
@@ -257,16 +263,7 @@ TEST(Damage, SameBitsForOneAndTwoThreadsWithEveryModeActive) {
     two = run_damage(400, {DampingKind::local, 0.3}, false);
   }
   ASSERT_GT(one.removals.size(), 0u);
-  EXPECT_TRUE(test::same_bits(one.position, two.position));
-  EXPECT_TRUE(test::same_bits(one.alive, two.alive));
-  EXPECT_TRUE(test::same_bits(one.broken, two.broken));
-  ASSERT_EQ(one.removals.size(), two.removals.size());
-  for (std::size_t k = 0; k < one.removals.size(); ++k) {
-    EXPECT_EQ(one.removals[k].id, two.removals[k].id);
-    EXPECT_EQ(one.removals[k].step, two.removals[k].step);
-  }
-  EXPECT_EQ(one.ledger.thermal_work, two.ledger.thermal_work);
-  EXPECT_EQ(one.ledger.damping_dissipation, two.ledger.damping_dissipation);
+  expect_same_run(one, two);
 }
 #endif
 
