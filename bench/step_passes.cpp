@@ -7,11 +7,14 @@
 //   ahead 10 / 10   ten steps of which the first nine are step(false), per step
 //   bond pass       compute_bond_loads
 //   gather          gather_bond_loads
-//   kick | drift    the first half kick and the drift as two loops (cobeam until session 5)
-//   kick+drift      the same arithmetic in one loop (what step() does)
+//   kick | drift    the first half kick and the drift as two loops (what step() does)
+//   kick, drift     each alone
+//   kick+drift      the same arithmetic in one loop (cobeam until session 5)
 //   gather | kick   gather_bond_loads, then the second half kick as its own loop
 //   gather+kick     the same in one loop
-//   gather+damp     the gather with local damping (0.5) in the same loop, as step() does
+//   gather+damp     the gather with local damping (0.5) in the same loop (session 4)
+//   damp, damp | kick, damp+kick   the damping alone, then kick separate or in its loop (step())
+//   gather again    the gather a second time in each round, a check on the first figure
 // The loops here are copies of the integrator's, so that separate and fused can be timed in one
 // process; the "step" line is the production code.
 // Usage: step_passes PACKING [--rounds 7] [--coordination 6.2] [--only PASS,PASS...]

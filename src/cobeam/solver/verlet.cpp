@@ -32,7 +32,7 @@ void VerletIntegrator::evaluate_loads(bool with_energy) {
 }
 
 namespace {
-// v += h F/m, w += h M/J for particle k, `times` times over (each sum rounded on its own, as in
+// v += h F/m, w += h M/J for particle k, Times times over (each sum rounded on its own, as in
 // separate kicks): every kick of the step. The increments are computed once, in locals: through
 // the particle arrays the compiler would reload and divide again after each store.
 template <int Times = 1>
