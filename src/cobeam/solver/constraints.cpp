@@ -114,9 +114,10 @@ void Constraints::record_reactions(const Particles& p) {
     const auto& s = faces_[static_cast<std::size_t>(f)];
     Vec3 r = Vec3::Zero();
     const std::uint8_t bits = translation_bits(s, face_axis(f));
-    for (std::uint32_t k : members_[static_cast<std::size_t>(f)])
-      for (int a = 0; a < 3; ++a)
-        if (bits & (1u << a)) r[a] -= p.force[k][a];
+    if (bits != 0)  // a free face's members block nothing (the layers list them for the measures)
+      for (std::uint32_t k : members_[static_cast<std::size_t>(f)])
+        for (int a = 0; a < 3; ++a)
+          if (bits & (1u << a)) r[a] -= p.force[k][a];
     reactions_[static_cast<std::size_t>(f)] = r;
   }
 }
