@@ -49,8 +49,13 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_
 #endif
 
 COBEAM_KERNEL_CLONES
-/// Lanes of bonds k0 ... k0 + block - 1 (all must exist).
-void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temperature_change, BlockOut& out) {
+/// Lanes of bonds k0 ... k0 + block - 1 (all must exist). When `store` is set and the block is
+/// clean (eight intact beams inside the series range), also stores their loads and returns true;
+/// otherwise the caller settles the block from `out`. The store is here, not in the caller, so that
+/// it is compiled for the clone's instruction set: its 3 x 8 -> 8 x 3 transposes become a few
+/// vector permutes instead of 72 scalar moves per array (12 % of the 2 M pass, 2026-12-14).
+bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double temperature_change, bool store,
+                 bool with_energy, BlockOut& out) {
   const double* pos = p.position.data()->data();
   const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
   const double* axis = b.axis.data()->data();
@@ -61,10 +66,16 @@ void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temp
   const double* axial = b.axial_stiffness.data();
   const double* bending = b.bending_stiffness.data();
   const double* torsion = b.torsion_stiffness.data();
+  // 64-bit copies of the particle indices. With the 32-bit ones in the vector loop, GCC sizes its
+  // vectors by them (8 int32 lanes per 256 bits) and carries every double in two registers, which
+  // spills; with these, a double takes one register (a zmm on x86-64-v4, a ymm per 4 lanes on v3).
+  // The x86-64-v4 lane code halves in length and spills a fifth as often: 0.87-0.90 of the time at 2 M.
+  std::uint64_t lane_i[block], lane_j[block];
+  for (int l = 0; l < block; ++l) lane_i[l] = bond_i[k0 + l], lane_j[l] = bond_j[k0 + l];
 #pragma omp simd
   for (int l = 0; l < block; ++l) {
     const std::size_t k = k0 + static_cast<std::size_t>(l);
-    const std::size_t i = bond_i[k], j = bond_j[k];
+    const std::size_t i = lane_i[l], j = lane_j[l];
     lanes::LaneIn in;
     in.chord = {pos[3 * j] - pos[3 * i], pos[3 * j + 1] - pos[3 * i + 1], pos[3 * j + 2] - pos[3 * i + 2]};
     in.qv_i = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2]};
@@ -83,6 +94,23 @@ void block_lanes(const Particles& p, const Bonds& b, std::size_t k0, double temp
     out.energy[l] = r.energy;
     out.exact[l] = r.exact;
   }
+  if (!store) return false;
+  bool clean = true;
+  for (int l = 0; l < block; ++l)
+    clean &= (b.law[k0 + l] == beam_law) & (b.broken[k0 + l] == 0) & (out.exact[l] == 0.0);
+  if (!clean) return false;
+  double* f = b.force_on_i[k0].data();
+  double* mi = b.moment_on_i[k0].data();
+  double* mj = b.moment_on_j[k0].data();
+  for (int l = 0; l < block; ++l)
+    for (int c = 0; c < 3; ++c) {
+      f[3 * l + c] = out.f[c][l];
+      mi[3 * l + c] = out.mi[c][l];
+      mj[3 * l + c] = out.mj[c][l];
+    }
+  if (with_energy)
+    for (int l = 0; l < block; ++l) b.energy[k0 + l] = out.energy[l];
+  return true;
 }
 
 void settle_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy,
@@ -115,25 +143,8 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool wit
     const std::size_t k0 = static_cast<std::size_t>(blk) * block;
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
     BlockOut out;
-    block_lanes(p, b, start, temperature_change, out);
-    // The common block: eight intact beams inside the series range, stored without tests.
-    bool clean = start == k0;
-    for (int l = 0; l < block && clean; ++l)
-      clean = b.law[k0 + l] == beam_law && !b.broken[k0 + l] && out.exact[l] == 0.0;
-    if (clean) {
-      double* f = b.force_on_i[k0].data();
-      double* mi = b.moment_on_i[k0].data();
-      double* mj = b.moment_on_j[k0].data();
-      for (int l = 0; l < block; ++l)
-        for (int c = 0; c < 3; ++c) {
-          f[3 * l + c] = out.f[c][l];
-          mi[3 * l + c] = out.mi[c][l];
-          mj[3 * l + c] = out.mj[c][l];
-        }
-      if (with_energy)
-        for (int l = 0; l < block; ++l) b.energy[k0 + l] = out.energy[l];
-      continue;
-    }
+    // The common block, eight intact beams inside the series range, is stored by block_lanes.
+    if (block_lanes(p, b, start, temperature_change, start == k0, with_energy, out)) continue;
     for (std::size_t k = k0; k < std::min(k0 + block, n_bonds); ++k)
       settle_bond(p, b, k, temperature_change, with_energy, &out, static_cast<int>(k - start));
   }

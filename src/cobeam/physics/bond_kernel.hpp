@@ -20,20 +20,26 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
 /// same bits from each. Two loops instead of one with a test per entry: which end a particle is
 /// of a bond is random, and the mispredicted branch cost more than the sums.
 inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
-  // Sums in locals: written through the references, the loop would store every partial sum,
-  // since the compiler cannot rule out that they alias the buffers.
-  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
+  // On doubles, not Vec3: the same sums in the same order (the same bits), in 0.85 of the time
+  // of Eigen's 3-vector updates (2 M silica, 15 interleaved rounds, 2026-12-14). Sums in locals:
+  // written through the references, the loop would store every partial sum, since the compiler
+  // cannot rule out that they alias the buffers.
+  const double* f_i = bonds.force_on_i.data()->data();
+  const double* m_i = bonds.moment_on_i.data()->data();
+  const double* m_j = bonds.moment_on_j.data()->data();
+  double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
   for (std::uint32_t e = incidence.j_offsets[p]; e < incidence.j_offsets[p + 1]; ++e) {
-    const std::uint32_t k = incidence.j_bond[e];
-    f -= bonds.force_on_i[k];
-    m += bonds.moment_on_j[k];
+    const std::size_t k = 3 * std::size_t{incidence.j_bond[e]};
+    fx -= f_i[k], fy -= f_i[k + 1], fz -= f_i[k + 2];
+    mx += m_j[k], my += m_j[k + 1], mz += m_j[k + 2];
   }
-  for (std::uint32_t k = incidence.i_begin[p]; k < incidence.i_begin[p + 1]; ++k) {
-    f += bonds.force_on_i[k];
-    m += bonds.moment_on_i[k];
+  const std::size_t end = 3 * std::size_t{incidence.i_begin[p + 1]};
+  for (std::size_t k = 3 * std::size_t{incidence.i_begin[p]}; k < end; k += 3) {
+    fx += f_i[k], fy += f_i[k + 1], fz += f_i[k + 2];
+    mx += m_i[k], my += m_i[k + 1], mz += m_i[k + 2];
   }
-  force = f;
-  moment = m;
+  force = {fx, fy, fz};
+  moment = {mx, my, mz};
 }
 
 /// Sums the per-bond buffers into Particles::force and Particles::torque (overwriting them), in
