@@ -27,3 +27,16 @@ foreach(tier unit property verification regression)
     gtest_discover_tests(cobeam_${tier}_tests PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The bond kernel is built in an x86-64-v4, a v3 and a baseline version (physics/bond_kernel.cpp),
+# and a run uses the one its CPU supports. Valgrind's simulated CPU has no AVX-512, so under it the
+# kernel's tests check the v3 version too (on an AVX-512 machine the plain run checks v4).
+find_program(COBEAM_VALGRIND valgrind)
+if(COBEAM_VALGRIND AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME BondKernel.UnderValgrindItsV3Version
+           COMMAND ${COBEAM_VALGRIND} --tool=none --error-exitcode=1 $<TARGET_FILE:cobeam_unit_tests>
+                   --gtest_filter=BondKernel.*)
+  set_tests_properties(BondKernel.UnderValgrindItsV3Version PROPERTIES LABELS unit)
+else()
+  message(STATUS "valgrind not found: the bond kernel's v3 version is tested only on CPUs without AVX-512")
+endif()

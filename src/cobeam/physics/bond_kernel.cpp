@@ -37,25 +37,21 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_
   if (with_energy) b.energy[k] = beam_energy(stiffness, strain);
 }
 
-// Built for AVX-512 (x86-64-v4), AVX2+FMA (v3) and the baseline x86-64; the loader picks the one
-// the CPU runs. The v4 clone still uses 256-bit vectors (GCC's default tuning), but its 32
-// registers cut the lane loop's spills: 11 % less time than v3 for the M = 40 kernel on 2 threads
-// (median of 8 interleaved pairs, 2026-12-13). The clones' bits may differ from each other (FMA
-// contraction), never between thread counts: every thread runs the same clone.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COBEAM_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
-#else
-#define COBEAM_KERNEL_CLONES
-#endif
-
-COBEAM_KERNEL_CLONES
 /// Lanes of bonds k0 ... k0 + block - 1 (all must exist). When `store` is set and the block is
 /// clean (eight intact beams inside the series range), also stores their loads and returns true;
 /// otherwise the caller settles the block from `out`. The store is here, not in the caller, so that
-/// it is compiled for the clone's instruction set: its 3 x 8 -> 8 x 3 transposes become a few
-/// vector permutes instead of 72 scalar moves per array (12 % of the 2 M pass, 2026-12-14).
-bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double temperature_change, bool store,
-                 bool with_energy, BlockOut& out) {
+/// it is compiled for the target's instruction set: its 3 x 8 -> 8 x 3 transposes become a few
+/// vector permutes instead of 72 scalar moves per array (0.88-0.92 of the 2 M pass, 2026-12-14).
+///
+/// WideIndices: the lane loop reads 64-bit copies of the particle indices. With the 32-bit ones
+/// in the loop, GCC sizes its vectors by them (8 int32 lanes per 256 bits) and carries every double
+/// in two 256-bit registers; with 64-bit ones, on x86-64-v4, it carries a double in one 512-bit
+/// register: the lane code halves in length, spills a fifth as often, and takes 0.86-0.90 of the
+/// time at 2 M. On x86-64-v3 (16 registers) the same change made the lanes 6 % slower, so v3 and
+/// the baseline keep the 32-bit indices (both measured on this Zen 4, 2026-12-14).
+template <bool WideIndices>
+COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0, double temperature_change,
+                                   bool store, bool with_energy, BlockOut& out) {
   const double* pos = p.position.data()->data();
   const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
   const double* axis = b.axis.data()->data();
@@ -66,16 +62,17 @@ bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double temperatur
   const double* axial = b.axial_stiffness.data();
   const double* bending = b.bending_stiffness.data();
   const double* torsion = b.torsion_stiffness.data();
-  // 64-bit copies of the particle indices. With the 32-bit ones in the vector loop, GCC sizes its
-  // vectors by them (8 int32 lanes per 256 bits) and carries every double in two registers, which
-  // spills; with these, a double takes one register (a zmm on x86-64-v4, a ymm per 4 lanes on v3).
-  // The x86-64-v4 lane code halves in length and spills a fifth as often: 0.87-0.90 of the time at 2 M.
-  std::uint64_t lane_i[block], lane_j[block];
-  for (int l = 0; l < block; ++l) lane_i[l] = bond_i[k0 + l], lane_j[l] = bond_j[k0 + l];
+  std::uint64_t wide_i[block], wide_j[block];
+  if constexpr (WideIndices)
+    for (int l = 0; l < block; ++l) wide_i[l] = bond_i[k0 + l], wide_j[l] = bond_j[k0 + l];
 #pragma omp simd
   for (int l = 0; l < block; ++l) {
     const std::size_t k = k0 + static_cast<std::size_t>(l);
-    const std::size_t i = lane_i[l], j = lane_j[l];
+    std::size_t i, j;
+    if constexpr (WideIndices)
+      i = wide_i[l], j = wide_j[l];
+    else
+      i = bond_i[k], j = bond_j[k];
     lanes::LaneIn in;
     in.chord = {pos[3 * j] - pos[3 * i], pos[3 * j + 1] - pos[3 * i + 1], pos[3 * j + 2] - pos[3 * i + 2]};
     in.qv_i = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2]};
@@ -111,6 +108,25 @@ bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double temperatur
   if (with_energy)
     for (int l = 0; l < block; ++l) b.energy[k0 + l] = out.energy[l];
   return true;
+}
+
+// Built for AVX-512 (x86-64-v4), AVX2+FMA (v3) and the baseline x86-64 (GCC's function
+// multiversioning: the loader picks the one the CPU runs). The versions' bits may differ from each
+// other (FMA contraction), never between thread counts: every thread runs the same version.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+[[gnu::target("arch=x86-64-v4")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT,
+                                                   bool store, bool with_energy, BlockOut& out) {
+  return block_lanes_for<true>(p, b, k0, dT, store, with_energy, out);
+}
+[[gnu::target("arch=x86-64-v3")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT,
+                                                   bool store, bool with_energy, BlockOut& out) {
+  return block_lanes_for<false>(p, b, k0, dT, store, with_energy, out);
+}
+[[gnu::target("default")]]
+#endif
+bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT, bool store, bool with_energy,
+                 BlockOut& out) {
+  return block_lanes_for<false>(p, b, k0, dT, store, with_energy, out);
 }
 
 void settle_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy,
