@@ -40,8 +40,9 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_
 /// Lanes of bonds k0 ... k0 + block - 1 (all must exist). When `store` is set and the block is
 /// clean (eight intact beams inside the series range), also stores their loads and returns true;
 /// otherwise the caller settles the block from `out`. The store is here, not in the caller, so that
-/// it is compiled for the target's instruction set: its 3 x 8 -> 8 x 3 transposes become a few
-/// vector permutes instead of 72 scalar moves per array (0.88-0.92 of the 2 M pass, 2026-12-14).
+/// it is compiled for the target's instruction set: on x86-64-v4 its 3 x 8 -> 8 x 3 transposes
+/// become 18 permutes and 9 vector stores per block instead of 72 scalar loads and 72 scalar stores
+/// (0.88-0.94 of the 2 M pass, five in-process runs, 2026-12-14).
 ///
 /// WideIndices: the lane loop reads 64-bit copies of the particle indices. With the 32-bit ones
 /// in the loop, GCC sizes its vectors by them (8 int32 lanes per 256 bits) and carries every double
