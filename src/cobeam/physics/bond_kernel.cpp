@@ -17,6 +17,7 @@ namespace {
 // on it. A last, partial block is computed as the final full block of the array and stores only
 // its own lanes; fewer bonds than one block go through beam_strain/beam_load.
 constexpr int block = 8;
+constexpr std::size_t prefetch_ahead = 64;  // bonds
 
 struct BlockOut {
   alignas(64) double f[3][block];
@@ -159,6 +160,16 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool wit
   for (std::ptrdiff_t blk = 0; blk < n_blocks; ++blk) {
     const std::size_t k0 = static_cast<std::size_t>(blk) * block;
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
+    // The j ends' particle data, 64 bonds ahead. Bonds run in i order, so the i ends are read
+    // in sequence (the hardware prefetcher follows them) and the j ends are not: 15 % of them lie
+    // 512 or more particles away on a 2 M Morton packing. In-process, 2 threads: 0.78-0.83 of the
+    // pass's time at 2 M and at 200k (3 runs of 21-31 rounds, 2026-12-14).
+    if (k0 + prefetch_ahead + block <= n_bonds)
+      for (int l = 0; l < block; ++l) {
+        const std::size_t j = b.j[k0 + prefetch_ahead + static_cast<std::size_t>(l)];
+        __builtin_prefetch(p.position[j].data());
+        __builtin_prefetch(p.orientation[j].coeffs().data());
+      }
     BlockOut out;
     // The common block, eight intact beams inside the series range, is stored by block_lanes.
     if (block_lanes(p, b, start, temperature_change, start == k0, with_energy, out)) continue;
