@@ -162,8 +162,9 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool wit
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
     // The j ends' particle data, 64 bonds ahead. Bonds run in i order, so the i ends are read
     // in sequence (the hardware prefetcher follows them) and the j ends are not: 15 % of them lie
-    // 512 or more particles away on a 2 M Morton packing. In-process, 2 threads: 0.78-0.83 of the
-    // pass's time at 2 M and at 200k (3 runs of 21-31 rounds, 2026-12-14).
+    // 512 or more particles away on a 2 M Morton packing. In-process, 2 threads: 0.76-0.80 of the
+    // pass's time at 2 M and at 200k (4 runs of 21-31 rounds, 2026-12-14); 128 bonds ahead is
+    // no better.
     if (k0 + prefetch_ahead + block <= n_bonds)
       for (int l = 0; l < block; ++l) {
         const std::size_t j = b.j[k0 + prefetch_ahead + static_cast<std::size_t>(l)];
