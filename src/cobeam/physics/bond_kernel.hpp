@@ -22,9 +22,8 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
 inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
   // On doubles, not Vec3: the same sums in the same order (the same bits), in 0.85-0.89 of the
   // time of Eigen's 3-vector updates (2 M silica, runs of 15 and 21 interleaved rounds,
-  // 2026-12-14). Sums in locals:
-  // written through the references, the loop would store every partial sum, since the compiler
-  // cannot rule out that they alias the buffers.
+  // 2026-12-14). Sums in locals: written through the references, the loop would store every
+  // partial sum, since the compiler cannot rule out that they alias the buffers.
   const double* f_i = bonds.force_on_i.data()->data();
   const double* m_i = bonds.moment_on_i.data()->data();
   const double* m_j = bonds.moment_on_j.data()->data();
