@@ -30,9 +30,10 @@ inline Model two_particle_model(double r = 1e-3, Vec3 axis = Vec3::UnitX(), Mate
   return build_model(p, {mat}, {0, 0}, o);
 }
 
-/// Evaluates the bonds and gathers; returns nothing, fills particle force/torque and bond buffers.
+/// Evaluates the bonds and gathers; returns nothing, fills particle force/torque and bond buffers
+/// (the virials too; the thermal work is that of a zero temperature step).
 inline void evaluate(Model& m, double temperature_change = 0, bool energy = false) {
-  compute_bond_loads(m.particles, m.bonds, {temperature_change, energy});
+  compute_bond_loads(m.particles, m.bonds, {temperature_change, energy, true});
   gather_bond_loads(m.bonds, m.incidence, m.particles);
 }
 

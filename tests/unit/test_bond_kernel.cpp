@@ -19,6 +19,7 @@
 
 #include "cobeam/physics/bond_geometry.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
+#include "cobeam/physics/thermal_work.hpp"
 #include "support/lattice_sample.hpp"
 
 namespace cobeam {
@@ -110,6 +111,62 @@ TEST(BondKernel, ShortAndPartialBlocksMatchTheBeamLaw) {
     compute_bond_loads(m.particles, m.bonds, {-3.0, true});
     SCOPED_TRACE(n);
     expect_matches_beam_law(m, -3.0);
+  }
+}
+
+// The observations the kernel fills (virial d.f and the bond's thermal work) against the same
+// quantities formed here from the loads it stored, and the ledger's sum against thermal_work(),
+// the separate pass over the bonds it replaces. Velocities up to 0.1 m/s and a dt at which the kick
+// term is a sizeable part of the work (checked, so that a kernel reading no velocities fails).
+// Tolerance: rounding only. Each product is within 64 eps of the sum of its terms' magnitudes
+// (|d||f| for the virial; |T g| + k g^2 + dt k |g| |v| for the work), and the ledger's sum within
+// 64 eps of the sum of those magnitudes over the bonds.
+void expect_observations_match(const Model& m, double step, double dt) {
+  const Particles& p = m.particles;
+  const Bonds& b = m.bonds;
+  ASSERT_EQ(b.virial.size(), b.size());
+  ASSERT_EQ(b.thermal_work.size(), b.size());
+  double magnitude_sum = 0;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (b.broken[k]) {
+      EXPECT_EQ(b.virial[k], 0.0) << "bond " << k;
+      EXPECT_EQ(b.thermal_work[k], 0.0) << "bond " << k;
+      continue;
+    }
+    const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
+    const Vec3 f = b.force_on_i[k];
+    EXPECT_NEAR(b.virial[k], d.dot(f), 64 * eps * d.norm() * f.norm()) << "bond " << k;
+    const Vec3 n = d.normalized();
+    const double g = b.rest_length[k] * b.cte[k] * step, kn = b.axial_stiffness[k];
+    const double rate = (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n);
+    const double magnitude =
+        std::abs(f.dot(n) * g) + kn * g * g + dt * kn * std::abs(g) * (p.velocity[b.j[k]] - p.velocity[b.i[k]]).norm();
+    EXPECT_NEAR(b.thermal_work[k], bond_thermal_work(f.dot(n), g, kn, rate, dt), 64 * eps * magnitude) << "bond " << k;
+    magnitude_sum += magnitude;
+  }
+  const double reference = thermal_work(p, b, 1.0, 1.0 - step, dt);
+  EXPECT_NEAR(observed_thermal_work(b), reference, 64 * eps * magnitude_sum);
+  // The kick term matters at this dt: leaving it out moves the sum by far more than the tolerance.
+  EXPECT_GT(std::abs(reference - thermal_work(p, b, 1.0, 1.0 - step, 0.0)), 1e6 * 64 * eps * magnitude_sum);
+}
+
+void give_velocities(Model& m) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (Vec3& v : m.particles.velocity) v = Vec3(u(rng), u(rng), u(rng));
+}
+
+TEST(BondKernel, ObservationsMatchTheReferencePasses) {
+  const double dT = 7.0, step = 0.25, dt = 1e-4;
+  for (std::size_t n : {5u, 13u, 203u, 0u}) {  // 0: all bonds
+    Model m = deformed_cube();
+    if (n > 0) truncate_bonds(m.bonds, n);
+    give_velocities(m);
+    BondKernelOptions o{dT, false};
+    o.observe = true, o.temperature_step = step, o.dt = dt;
+    compute_bond_loads(m.particles, m.bonds, o);
+    SCOPED_TRACE(n);
+    expect_observations_match(m, step, dt);
   }
 }
 

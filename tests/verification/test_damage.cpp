@@ -9,9 +9,12 @@
 
 #include "cobeam/damage/damage_process.hpp"
 #include "cobeam/damage/interface_setup.hpp"
+#include "cobeam/damage/particle_removal.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/physics/bond_energy.hpp"
+#include "cobeam/physics/spring_kernel.hpp"
+#include "cobeam/physics/thermal_work.hpp"
 #include "cobeam/solver/verlet.hpp"
 #include "support/lattice_sample.hpp"
 #include "support/thread_count.hpp"
@@ -116,6 +119,45 @@ TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
   EXPECT_GT(ledger.removal_energy, 0.0);
 }
 
+// The bond observations with DDZM springs at the interface (the spring kernel fills their slots):
+// the RDEF trace from the observed virials against the full Zhou tensor (independent code), and
+// the ledger's thermal work against thermal_work(), its separate pass. Both differ only in
+// rounding: the trace within 1e-9 of the largest |trace| (sums of ~12 terms of both signs), the
+// work within 1e-9 of the sum of the bonds' |shares|.
+TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
+  Composite c = composite_cube();
+  Model& m = c.model;
+  InterfaceSpringSettings springs;
+  springs.enabled = true;
+  springs.strength = 5.0e7;
+  springs.area = InterfaceSpringSettings::Area::beam;
+  make_interface_springs(m, springs, c.inclusions);
+  ASSERT_GT(m.springs.size(), 50u);
+  shake(m, 5);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (Vec3& v : m.particles.velocity) v = Vec3(u(rng), u(rng), u(rng));
+  BondKernelOptions o{40.0, false};
+  o.observe = true, o.temperature_step = 0.5, o.dt = 1e-6;
+  compute_bond_loads(m.particles, m.bonds, o);
+  compute_spring_loads(m.particles, m.bonds, m.springs, o);
+
+  std::vector<double> trace;
+  particle_stress_measure(m, particle_packing_fraction(m, StressVolume::sample), StressMeasure::first_invariant, trace);
+  const ParticleStress zhou = zhou_particle_stress(m, StressVolume::sample);
+  double largest = 0;
+  for (double t : zhou.first_invariant) largest = std::max(largest, std::abs(t));
+  for (std::size_t q = 0; q < trace.size(); ++q) EXPECT_NEAR(trace[q], zhou.first_invariant[q], 1e-9 * largest) << q;
+
+  double spring_share = 0, shares = 0;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    shares += std::abs(m.bonds.thermal_work[k]);
+    if (m.bonds.law[k] == spring_law) spring_share += std::abs(m.bonds.thermal_work[k]);
+  }
+  EXPECT_GT(spring_share, 0.0);
+  EXPECT_NEAR(observed_thermal_work(m.bonds), thermal_work(m.particles, m.bonds, 40.0, 39.5, 1e-6), 1e-9 * shares);
+}
+
 // Heating a free composite with RDEF, Rankine failure of the matrix beams and DDZM springs at
 // the interface, all at low thresholds so that every mode acts within a few hundred steps.
 struct DamageRun {
@@ -146,6 +188,7 @@ DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ra
   VerletIntegrator integrator(m, free_body, damping, PiecewiseLinear({0.0, steps * dt}, {0.0, ramp_to}), dt);
   integrator.track_energy(true);
   DamageProcess damage(m, settings, StressVolume::sample, integrator.ledger());
+  integrator.observe_bond_virials(settings.removal.enabled);
   integrator.set_after_loads(
       [&](std::int64_t step) { return damage.after_loads(step, integrator.time(), integrator.temperature_change()); });
   integrator.initialise();

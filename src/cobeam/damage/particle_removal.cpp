@@ -1,5 +1,6 @@
 #include "cobeam/damage/particle_removal.hpp"
 
+#include "cobeam/core/error.hpp"
 #include "cobeam/core/parallel.hpp"
 
 namespace cobeam {
@@ -9,6 +10,9 @@ void particle_stress_measure(const Model& m, const std::vector<double>& packing_
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
   const Incidence& inc = m.incidence;
+  COBEAM_VERIFY(b.virial.size() == b.size(), "the bonds were not observed by the kernels");
+  const double* virial = b.virial.data();
+  const std::uint8_t* broken = b.broken.data();
   out.resize(p.size());
   const double pi = 3.14159265358979323846;
   const double scale = measure == StressMeasure::mean ? 1.0 / 3.0 : 1.0;
@@ -19,12 +23,12 @@ void particle_stress_measure(const Model& m, const std::vector<double>& packing_
       out[q] = 0;
       continue;
     }
-    double virial = 0;
+    double sum = 0;
     inc.for_each(static_cast<std::size_t>(q), [&](std::uint32_t k, bool) {
-      if (!b.broken[k]) virial += (p.position[b.j[k]] - p.position[b.i[k]]).dot(b.force_on_i[k]);
+      if (!broken[k]) sum += virial[k];
     });
     const double volume = 4.0 / 3.0 * pi * p.radius[q] * p.radius[q] * p.radius[q] / packing_fraction[q];
-    out[q] = scale * virial / (2.0 * volume);
+    out[q] = scale * sum / (2.0 * volume);
   }
 }
 

@@ -33,6 +33,9 @@ struct Bonds {
   std::vector<Vec3> moment_on_i;  // N m
   std::vector<Vec3> moment_on_j;  // N m
   std::vector<double> energy;     // J, filled only when the kernel is asked for energies
+  // Filled only when the kernels are asked to observe the bonds (physics/bond_observation.hpp).
+  std::vector<double> virial;        // N m, d . f_i
+  std::vector<double> thermal_work;  // J, the bond's share of the last temperature step's work
 
   std::size_t size() const { return i.size(); }
   void reserve(std::size_t n) {

@@ -6,6 +6,7 @@
 #include "cobeam/physics/beam_bond.hpp"
 #include "cobeam/physics/beam_lanes.hpp"
 #include "cobeam/physics/bond_geometry.hpp"
+#include "cobeam/physics/bond_observation.hpp"
 
 namespace cobeam {
 namespace {
@@ -25,17 +26,20 @@ struct BlockOut {
   alignas(64) double mj[3][block];
   alignas(64) double energy[block];
   alignas(64) double exact[block];
+  alignas(64) double virial[block];
+  alignas(64) double thermal_work[block];
 };
 
-void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy) {
-  const BeamGeometry g = beam_geometry(p, b, k, temperature_change);
+void exact_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOptions& o) {
+  const BeamGeometry g = beam_geometry(p, b, k, o.temperature_change);
   const BeamStiffness stiffness = beam_stiffness_of(b, k);
   const BeamStrain strain = beam_strain(g);
   const BeamLoad load = beam_load(g, stiffness, strain);
   b.force_on_i[k] = load.force_on_i;
   b.moment_on_i[k] = load.moment_on_i;
   b.moment_on_j[k] = load.moment_on_j;
-  if (with_energy) b.energy[k] = beam_energy(stiffness, strain);
+  if (o.with_energy) b.energy[k] = beam_energy(stiffness, strain);
+  if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
 }
 
 /// Lanes of bonds k0 ... k0 + block - 1 (all must exist). When `store` is set and the block is
@@ -51,10 +55,14 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_
 /// register: the lane code halves in length, spills a fifth as often, and takes 0.86-0.90 of the
 /// time at 2 M. On x86-64-v3 (16 registers) the same change made the lanes 6 % slower, so v3 and
 /// the baseline keep the 32-bit indices (both measured on this Zen 4, 2026-12-14).
-template <bool WideIndices>
-COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0, double temperature_change,
-                                   bool store, bool with_energy, BlockOut& out) {
+///
+/// Observe: the lanes also read the particles' velocities and fill the bond observations.
+template <bool WideIndices, bool Observe>
+COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o,
+                                   bool store, BlockOut& out) {
+  const double temperature_change = o.temperature_change, temperature_step = o.temperature_step, dt = o.dt;
   const double* pos = p.position.data()->data();
+  const double* vel = p.velocity.data()->data();
   const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
   const double* axis = b.axis.data()->data();
   const std::uint32_t* bond_i = b.i.data();
@@ -75,8 +83,11 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
       i = wide_i[l], j = wide_j[l];
     else
       i = bond_i[k], j = bond_j[k];
+    // The chord in plain doubles: read from `in` after beam_lane, it kept `in` in memory (an
+    // OpenMP simd array), and the lane loop was no longer vectorised.
+    const double cx = pos[3 * j] - pos[3 * i], cy = pos[3 * j + 1] - pos[3 * i + 1], cz = pos[3 * j + 2] - pos[3 * i + 2];
     lanes::LaneIn in;
-    in.chord = {pos[3 * j] - pos[3 * i], pos[3 * j + 1] - pos[3 * i + 1], pos[3 * j + 2] - pos[3 * i + 2]};
+    in.chord = {cx, cy, cz};
     in.qv_i = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2]};
     in.qw_i = quat[4 * i + 3];
     in.qv_j = {quat[4 * j], quat[4 * j + 1], quat[4 * j + 2]};
@@ -92,6 +103,14 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
     out.mj[0][l] = r.moment_on_j.x, out.mj[1][l] = r.moment_on_j.y, out.mj[2][l] = r.moment_on_j.z;
     out.energy[l] = r.energy;
     out.exact[l] = r.exact;
+    if constexpr (Observe) {
+      const BondObservation ob =
+          observe_bond(cx, cy, cz, r.force_on_i.x, r.force_on_i.y, r.force_on_i.z, vel[3 * j] - vel[3 * i],
+                       vel[3 * j + 1] - vel[3 * i + 1], vel[3 * j + 2] - vel[3 * i + 2],
+                       rest_length[k] * cte[k] * temperature_step, axial[k], dt);
+      out.virial[l] = ob.virial;
+      out.thermal_work[l] = ob.thermal_work;
+    }
   }
   if (!store) return false;
   bool clean = true;
@@ -107,8 +126,10 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
       mi[3 * l + c] = out.mi[c][l];
       mj[3 * l + c] = out.mj[c][l];
     }
-  if (with_energy)
+  if (o.with_energy)
     for (int l = 0; l < block; ++l) b.energy[k0 + l] = out.energy[l];
+  if constexpr (Observe)
+    for (int l = 0; l < block; ++l) b.virial[k0 + l] = out.virial[l], b.thermal_work[k0 + l] = out.thermal_work[l];
   return true;
 }
 
@@ -116,43 +137,48 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
 // multiversioning: the loader picks the one the CPU runs). The versions' bits may differ from each
 // other (FMA contraction), never between thread counts: every thread runs the same version.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-[[gnu::target("arch=x86-64-v4")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT,
-                                                   bool store, bool with_energy, BlockOut& out) {
-  return block_lanes_for<true>(p, b, k0, dT, store, with_energy, out);
+[[gnu::target("arch=x86-64-v4")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0,
+                                                   const BondKernelOptions& o, bool store, BlockOut& out) {
+  return o.observe ? block_lanes_for<true, true>(p, b, k0, o, store, out)
+                   : block_lanes_for<true, false>(p, b, k0, o, store, out);
 }
-[[gnu::target("arch=x86-64-v3")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT,
-                                                   bool store, bool with_energy, BlockOut& out) {
-  return block_lanes_for<false>(p, b, k0, dT, store, with_energy, out);
+[[gnu::target("arch=x86-64-v3")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0,
+                                                   const BondKernelOptions& o, bool store, BlockOut& out) {
+  return o.observe ? block_lanes_for<false, true>(p, b, k0, o, store, out)
+                   : block_lanes_for<false, false>(p, b, k0, o, store, out);
 }
 [[gnu::target("default")]]
 #endif
-bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, double dT, bool store, bool with_energy,
+bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o, bool store,
                  BlockOut& out) {
-  return block_lanes_for<false>(p, b, k0, dT, store, with_energy, out);
+  return o.observe ? block_lanes_for<false, true>(p, b, k0, o, store, out)
+                   : block_lanes_for<false, false>(p, b, k0, o, store, out);
 }
 
-void settle_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_change, bool with_energy,
-                 const BlockOut* out, int lane) {
+void settle_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOptions& o, const BlockOut* out,
+                 int lane) {
   if (b.law[k] != beam_law) return;  // the spring kernel writes these slots
   if (b.broken[k]) {
     b.force_on_i[k].setZero();
     b.moment_on_i[k].setZero();
     b.moment_on_j[k].setZero();
-    if (with_energy) b.energy[k] = 0;
+    if (o.with_energy) b.energy[k] = 0;
+    if (o.observe) b.virial[k] = 0, b.thermal_work[k] = 0;
   } else if (out == nullptr || out->exact[lane] != 0.0) {
-    exact_bond(p, b, k, temperature_change, with_energy);
+    exact_bond(p, b, k, o);
   } else {
     b.force_on_i[k] = {out->f[0][lane], out->f[1][lane], out->f[2][lane]};
     b.moment_on_i[k] = {out->mi[0][lane], out->mi[1][lane], out->mi[2][lane]};
     b.moment_on_j[k] = {out->mj[0][lane], out->mj[1][lane], out->mj[2][lane]};
-    if (with_energy) b.energy[k] = out->energy[lane];
+    if (o.with_energy) b.energy[k] = out->energy[lane];
+    if (o.observe) b.virial[k] = out->virial[lane], b.thermal_work[k] = out->thermal_work[lane];
   }
 }
 
-void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool with_energy) {
+void bond_loop(const Particles& p, Bonds& b, const BondKernelOptions& o) {
   const std::size_t n_bonds = b.size();
   if (n_bonds < block) {
-    for (std::size_t k = 0; k < n_bonds; ++k) settle_bond(p, b, k, temperature_change, with_energy, nullptr, 0);
+    for (std::size_t k = 0; k < n_bonds; ++k) settle_bond(p, b, k, o, nullptr, 0);
     return;
   }
   const auto n_blocks = static_cast<std::ptrdiff_t>((n_bonds + block - 1) / block);
@@ -170,12 +196,13 @@ void bond_loop(const Particles& p, Bonds& b, double temperature_change, bool wit
         const std::size_t j = b.j[k0 + prefetch_ahead + static_cast<std::size_t>(l)];
         __builtin_prefetch(p.position[j].data());
         __builtin_prefetch(p.orientation[j].coeffs().data());
+        if (o.observe) __builtin_prefetch(p.velocity[j].data());
       }
     BlockOut out;
     // The common block, eight intact beams inside the series range, is stored by block_lanes.
-    if (block_lanes(p, b, start, temperature_change, start == k0, with_energy, out)) continue;
+    if (block_lanes(p, b, start, o, start == k0, out)) continue;
     for (std::size_t k = k0; k < std::min(k0 + block, n_bonds); ++k)
-      settle_bond(p, b, k, temperature_change, with_energy, &out, static_cast<int>(k - start));
+      settle_bond(p, b, k, o, &out, static_cast<int>(k - start));
   }
 }
 
@@ -188,10 +215,12 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
     bonds.moment_on_i.assign(n, Vec3::Zero());
     bonds.moment_on_j.assign(n, Vec3::Zero());
   }
-  if (options.with_energy) {
-    if (bonds.energy.size() != n) bonds.energy.assign(n, 0.0);
+  if (options.with_energy && bonds.energy.size() != n) bonds.energy.assign(n, 0.0);
+  if (options.observe && bonds.virial.size() != n) {
+    bonds.virial.assign(n, 0.0);
+    bonds.thermal_work.assign(n, 0.0);
   }
-  if (bonds.size() > 0) bond_loop(particles, bonds, options.temperature_change, options.with_energy);
+  if (bonds.size() > 0) bond_loop(particles, bonds, options);
 }
 
 void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles) {

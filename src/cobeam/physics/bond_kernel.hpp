@@ -10,6 +10,12 @@ namespace cobeam {
 struct BondKernelOptions {
   double temperature_change = 0;  // uniform dT, K; free length L0 (1 + alpha dT) (paper eq. 7)
   bool with_energy = false;       // also fill Bonds::energy
+  // Also fill Bonds::virial and Bonds::thermal_work (physics/bond_observation.hpp): the latter for
+  // a step of the temperature change from temperature_change - temperature_step, with the
+  // particles' current velocities and time step dt (0: no kick term).
+  bool observe = false;
+  double temperature_step = 0;  // K
+  double dt = 0;                // s
 };
 
 /// Evaluates every intact bond at the particles' current state.

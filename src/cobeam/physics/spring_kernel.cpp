@@ -2,16 +2,22 @@
 
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/physics/bond_geometry.hpp"
+#include "cobeam/physics/bond_observation.hpp"
 
 namespace cobeam {
 
-SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, double temperature_change,
-                                      bool with_energy) {
+SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, const BondKernelOptions& o) {
+  const double temperature_change = o.temperature_change;
+  const bool with_energy = o.with_energy;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
   s.step_dissipated.assign(s.size(), 0.0);
   s.step_released.assign(s.size(), 0.0);
   s.step_broke.assign(s.size(), 0);
   if (with_energy && b.energy.size() != b.size()) b.energy.assign(b.size(), 0.0);
+  if (o.observe && b.virial.size() != b.size()) {
+    b.virial.assign(b.size(), 0.0);
+    b.thermal_work.assign(b.size(), 0.0);
+  }
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t q = 0; q < n; ++q) {
     const std::uint32_t k = s.bond[q];
@@ -20,6 +26,7 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
       b.moment_on_i[k].setZero();
       b.moment_on_j[k].setZero();
       if (with_energy) b.energy[k] = 0;
+      if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
       continue;
     }
     const SpringGeometry g = spring_geometry(p, b, k, temperature_change);
@@ -34,12 +41,14 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
       b.moment_on_i[k].setZero();
       b.moment_on_j[k].setZero();
       if (with_energy) b.energy[k] = 0;
+      if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
       continue;
     }
     b.force_on_i[k] = r.force_on_i;
     b.moment_on_i[k] = r.moment_on_i;
     b.moment_on_j[k] = r.moment_on_j;
     if (with_energy) b.energy[k] = r.energy;
+    if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
   }
   SpringPassTotals t;
   for (std::size_t q = 0; q < s.size(); ++q) {

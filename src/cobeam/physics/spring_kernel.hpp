@@ -9,6 +9,7 @@
 #include "cobeam/model/bonds.hpp"
 #include "cobeam/model/interface_springs.hpp"
 #include "cobeam/model/particles.hpp"
+#include "cobeam/physics/bond_kernel.hpp"
 
 namespace cobeam {
 
@@ -18,8 +19,9 @@ struct SpringPassTotals {
   std::size_t newly_broken = 0;
 };
 
+/// The options as for the bond kernel (temperature, energies, observations), for the spring bonds.
 SpringPassTotals compute_spring_loads(const Particles& particles, Bonds& bonds, InterfaceSprings& springs,
-                                      double temperature_change, bool with_energy);
+                                      const BondKernelOptions& options);
 
 struct SpringCounts {
   std::size_t total = 0, damaged = 0, broken = 0;  // damaged: D > 0 and not broken

@@ -1,5 +1,6 @@
 #include "cobeam/physics/thermal_work.hpp"
 
+#include "cobeam/core/error.hpp"
 #include "cobeam/core/parallel.hpp"
 
 namespace cobeam {
@@ -12,12 +13,15 @@ double thermal_work(const Particles& p, const Bonds& b, double temperature_chang
     if (b.broken[k]) return 0.0;
     const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
     const Vec3 n = d / d.norm();
-    const double tension = b.force_on_i[k].dot(n);
-    const double growth = b.rest_length[k] * b.cte[k] * step;
-    const double stretch_rate = (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n);
-    return -(tension + 0.5 * b.axial_stiffness[k] * growth) * growth +
-           0.5 * dt * b.axial_stiffness[k] * growth * stretch_rate;
+    return bond_thermal_work(b.force_on_i[k].dot(n), b.rest_length[k] * b.cte[k] * step, b.axial_stiffness[k],
+                             (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n), dt);
   });
+}
+
+double observed_thermal_work(const Bonds& b) {
+  COBEAM_VERIFY(b.thermal_work.size() == b.size(), "the bonds were not observed by the kernels");
+  const double* w = b.thermal_work.data();
+  return deterministic_sum(static_cast<std::ptrdiff_t>(b.size()), [w](std::ptrdiff_t k) { return w[k]; });
 }
 
 }  // namespace cobeam

@@ -430,6 +430,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     integrator.track_energy(with_ledger);
     if (with_damage) {
       damage.emplace(model, s.damage, s.stress_volume, integrator.ledger());
+      integrator.observe_bond_virials(s.damage.removal.enabled);  // RDEF's particle stresses
       integrator.set_after_loads(
           [&](std::int64_t step) { return damage->after_loads(step, integrator.time(), integrator.temperature_change()); });
     }

@@ -14,20 +14,27 @@ VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Dampi
   COBEAM_VERIFY(dt > 0, "dt " << dt);
 }
 
-void VerletIntegrator::evaluate_bonds(double temperature, bool with_energy) {
-  compute_bond_loads(model_.particles, model_.bonds, {temperature, with_energy});
+void VerletIntegrator::evaluate_bonds(const BondKernelOptions& options) {
+  compute_bond_loads(model_.particles, model_.bonds, options);
   if (model_.springs.empty()) return;
-  const SpringPassTotals t =
-      compute_spring_loads(model_.particles, model_.bonds, model_.springs, temperature, with_energy);
+  const SpringPassTotals t = compute_spring_loads(model_.particles, model_.bonds, model_.springs, options);
   ledger_.interface_dissipation += t.dissipated;
   ledger_.breakage_energy += t.released;
 }
 
 void VerletIntegrator::evaluate_loads(bool with_energy) {
   const double temperature = temperature_.value(time_);
-  evaluate_bonds(temperature, with_energy);
-  if (track_energy_ && temperature != last_temperature_)
-    ledger_.thermal_work += thermal_work(model_.particles, model_.bonds, temperature, last_temperature_, dt_);
+  const bool thermal = track_energy_ && temperature != last_temperature_;
+  BondKernelOptions options{temperature, with_energy};
+  if (thermal || observe_virials_) {
+    options.observe = true;
+    options.temperature_step = temperature - last_temperature_;
+    options.dt = dt_;
+  }
+  evaluate_bonds(options);
+  // The bonds' shares from the kernels' pass: the same sum as thermal_work() (its test), without a
+  // second pass over the bonds and their particles.
+  if (thermal) ledger_.thermal_work += observed_thermal_work(model_.bonds);
   last_temperature_ = temperature;
 }
 
@@ -124,7 +131,7 @@ void VerletIntegrator::step(bool observed_after) {
   evaluate_loads(false);
   // The hook sees the bond loads before the particles gather them (it reads only the bonds), so
   // after a change only the bond pass is repeated, and the damping sees the loads the kick uses.
-  if (after_loads_ && after_loads_(steps_)) evaluate_bonds(temperature_.value(time_), false);
+  if (after_loads_ && after_loads_(steps_)) evaluate_bonds({temperature_.value(time_), false});
   if (observed_after)
     finish_loads<1>(true);
   else
@@ -133,7 +140,7 @@ void VerletIntegrator::step(bool observed_after) {
 
 double VerletIntegrator::elastic_energy() {
   // At the state of the last evaluation the springs change nothing; the books are kept anyway.
-  evaluate_bonds(temperature_.value(time_), true);
+  evaluate_bonds({temperature_.value(time_), true});
   return total_bond_energy(model_.bonds);
 }
 

@@ -12,6 +12,7 @@
 
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/model/model.hpp"
+#include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
 #include "cobeam/solver/energy_ledger.hpp"
@@ -28,9 +29,13 @@ class VerletIntegrator {
   /// particles (damage); returning true makes the integrator repeat the bond pass before the gather.
   using AfterLoads = std::function<bool(std::int64_t step)>;
   void set_after_loads(AfterLoads hook) { after_loads_ = std::move(hook); }
-  /// Accumulate the energy ledger (thermal work and damping dissipation every step; costs a pass
-  /// over the bonds when the temperature changes). Spring dissipation and breakage are always kept.
+  /// Accumulate the energy ledger (thermal work and damping dissipation every step; the thermal
+  /// work makes the bond pass read the velocities too when the temperature changes). Spring
+  /// dissipation and breakage are always kept.
   void track_energy(bool on) { track_energy_ = on; }
+  /// Have each step's force evaluation, the one the hook sees, fill Bonds::virial (for particle
+  /// stresses, damage/particle_removal.hpp); off by default.
+  void observe_bond_virials(bool on) { observe_virials_ = on; }
   EnergyLedger& ledger() { return ledger_; }
   const EnergyLedger& ledger() const { return ledger_; }
 
@@ -53,7 +58,7 @@ class VerletIntegrator {
 
  private:
   // The beam and spring passes into the per-bond buffers; spring dissipation and breakage to the ledger.
-  void evaluate_bonds(double temperature, bool with_energy);
+  void evaluate_bonds(const BondKernelOptions& options);
   // evaluate_bonds at the current time, and the thermal work since the last evaluation.
   void evaluate_loads(bool with_energy);
   // The gather, the reactions, then per particle: damping, blocked components zeroed and Kicks
@@ -72,6 +77,7 @@ class VerletIntegrator {
   std::int64_t steps_ = 0;
   AfterLoads after_loads_;
   bool track_energy_ = false;
+  bool observe_virials_ = false;
   EnergyLedger ledger_;
   double last_temperature_ = 0;  // dT of the last force evaluation
   bool kicked_ahead_ = false;    // the next step's first half kick is done (step(false))
