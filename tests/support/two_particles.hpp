@@ -31,10 +31,11 @@ inline Model two_particle_model(double r = 1e-3, Vec3 axis = Vec3::UnitX(), Mate
 }
 
 /// Evaluates the bonds and gathers; returns nothing, fills particle force/torque and bond buffers
-/// (the virials too; the thermal work is that of a zero temperature step).
+/// (the virials too, per bond and per particle; the thermal work is that of a zero temperature
+/// step).
 inline void evaluate(Model& m, double temperature_change = 0, bool energy = false) {
   compute_bond_loads(m.particles, m.bonds, {temperature_change, energy, true});
-  gather_bond_loads(m.bonds, m.incidence, m.particles);
+  gather_bond_loads(m.bonds, m.incidence, m.particles, true);
 }
 
 }  // namespace cobeam::test

@@ -141,6 +141,7 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   o.observe = true, o.temperature_step = 0.5, o.dt = 1e-6;
   compute_bond_loads(m.particles, m.bonds, o);
   compute_spring_loads(m.particles, m.bonds, m.springs, o);
+  gather_bond_loads(m.bonds, m.incidence, m.particles, true);
 
   std::vector<double> trace;
   particle_stress_measure(m, particle_packing_fraction(m, StressVolume::sample), StressMeasure::first_invariant, trace);

@@ -100,6 +100,10 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (!failing_[k]) continue;
       ledger_.breakage_energy += bond_energy(p, b, springs, k, temperature);
+      if (settings_.removal.enabled) {  // RDEF below reads the stresses without this bond
+        p.virial[b.i[k]] -= b.virial[k];
+        p.virial[b.j[k]] -= b.virial[k];
+      }
       b.broken[k] = 1;
       b.force_on_i[k].setZero();
       b.moment_on_i[k].setZero();

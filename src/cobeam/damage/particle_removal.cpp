@@ -8,11 +8,7 @@ namespace cobeam {
 void particle_stress_measure(const Model& m, const std::vector<double>& packing_fraction, StressMeasure measure,
                              std::vector<double>& out) {
   const Particles& p = m.particles;
-  const Bonds& b = m.bonds;
-  const Incidence& inc = m.incidence;
-  COBEAM_VERIFY(b.virial.size() == b.size(), "the bonds were not observed by the kernels");
-  const double* virial = b.virial.data();
-  const std::uint8_t* broken = b.broken.data();
+  COBEAM_VERIFY(p.virial.size() == p.size(), "the gather did not sum the bonds' virials");
   out.resize(p.size());
   const double pi = 3.14159265358979323846;
   const double scale = measure == StressMeasure::mean ? 1.0 / 3.0 : 1.0;
@@ -23,12 +19,8 @@ void particle_stress_measure(const Model& m, const std::vector<double>& packing_
       out[q] = 0;
       continue;
     }
-    double sum = 0;
-    inc.for_each(static_cast<std::size_t>(q), [&](std::uint32_t k, bool) {
-      if (!broken[k]) sum += virial[k];
-    });
     const double volume = 4.0 / 3.0 * pi * p.radius[q] * p.radius[q] * p.radius[q] / packing_fraction[q];
-    out[q] = scale * sum / (2.0 * volume);
+    out[q] = scale * p.virial[q] / (2.0 * volume);
   }
 }
 

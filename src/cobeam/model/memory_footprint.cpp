@@ -23,7 +23,7 @@ MemoryFootprint memory_footprint(const Model& m) {
   const InterfaceSprings& s = m.springs;
   MemoryFootprint f;
   f.particles = bytes(p.position, p.initial_position, p.velocity, p.orientation, p.angular_velocity, p.force,
-                      p.torque, p.radius, p.mass, p.inertia, p.phase, p.alive);
+                      p.torque, p.virial, p.radius, p.mass, p.inertia, p.phase, p.alive);
   f.bonds = bytes(b.i, b.j, b.rest_length, b.cte, b.axial_stiffness, b.bending_stiffness, b.torsion_stiffness,
                   b.section_radius, b.axis, b.broken, b.law, b.force_on_i, b.moment_on_i, b.moment_on_j, b.energy,
                   b.virial, b.thermal_work);

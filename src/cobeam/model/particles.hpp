@@ -18,6 +18,9 @@ struct Particles {
   // Accumulated actions of the current step.
   std::vector<Vec3> force;   // N
   std::vector<Vec3> torque;  // N m
+  // N m: sum of d . f over the particle's bonds (Zhou's stress trace x 2 Omega), filled only by a
+  // gather asked for it, from the bond kernel's observations (physics/bond_observation.hpp).
+  std::vector<double> virial;
   // Properties.
   std::vector<double> radius;   // m
   std::vector<double> mass;     // kg (includes the density scale factor)

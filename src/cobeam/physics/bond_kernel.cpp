@@ -1,3 +1,4 @@
+#include "cobeam/core/error.hpp"
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 
@@ -223,12 +224,22 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
   if (bonds.size() > 0) bond_loop(particles, bonds, options);
 }
 
-void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles) {
+void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles, bool with_virial) {
   const auto n = static_cast<std::ptrdiff_t>(particles.size());
+  if (!with_virial) {
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+    for (std::ptrdiff_t p = 0; p < n; ++p) {
+      const auto k = static_cast<std::size_t>(p);
+      gather_particle(bonds, incidence, k, particles.force[k], particles.torque[k]);
+    }
+    return;
+  }
+  COBEAM_VERIFY(bonds.virial.size() == bonds.size(), "the bonds were not observed by the kernels");
+  particles.virial.resize(particles.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
-    gather_particle(bonds, incidence, k, particles.force[k], particles.torque[k]);
+    gather_particle<true>(bonds, incidence, k, particles.force[k], particles.torque[k], &particles.virial[k]);
   }
 }
 

@@ -25,7 +25,11 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
 /// then i ends; model/bonds.hpp). Every gather goes through this, so the same particle gets the
 /// same bits from each. Two loops instead of one with a test per entry: which end a particle is
 /// of a bond is random, and the mispredicted branch cost more than the sums.
-inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment) {
+/// WithVirial: also sums Bonds::virial into *virial (the j-end entries' reads are the gather's
+/// dearest, so the sum costs least here, not in a pass of its own).
+template <bool WithVirial = false>
+inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std::size_t p, Vec3& force, Vec3& moment,
+                            double* virial = nullptr) {
   // On doubles, not Vec3: the same sums in the same order (the same bits), in 0.85-0.89 of the
   // time of Eigen's 3-vector updates (2 M silica, runs of 15 and 21 interleaved rounds,
   // 2026-12-14). Sums in locals: written through the references, the loop would store every
@@ -33,24 +37,29 @@ inline void gather_particle(const Bonds& bonds, const Incidence& incidence, std:
   const double* f_i = bonds.force_on_i.data()->data();
   const double* m_i = bonds.moment_on_i.data()->data();
   const double* m_j = bonds.moment_on_j.data()->data();
-  double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+  const double* w = WithVirial ? bonds.virial.data() : nullptr;
+  double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0, ws = 0;
   for (std::uint32_t e = incidence.j_offsets[p]; e < incidence.j_offsets[p + 1]; ++e) {
-    const std::size_t k = 3 * std::size_t{incidence.j_bond[e]};
+    const std::size_t b = incidence.j_bond[e], k = 3 * b;
     fx -= f_i[k], fy -= f_i[k + 1], fz -= f_i[k + 2];
     mx += m_j[k], my += m_j[k + 1], mz += m_j[k + 2];
+    if constexpr (WithVirial) ws += w[b];
   }
-  const std::size_t end = 3 * std::size_t{incidence.i_begin[p + 1]};
-  for (std::size_t k = 3 * std::size_t{incidence.i_begin[p]}; k < end; k += 3) {
+  for (std::size_t b = incidence.i_begin[p]; b < incidence.i_begin[p + 1]; ++b) {
+    const std::size_t k = 3 * b;
     fx += f_i[k], fy += f_i[k + 1], fz += f_i[k + 2];
     mx += m_i[k], my += m_i[k + 1], mz += m_i[k + 2];
+    if constexpr (WithVirial) ws += w[b];
   }
   force = {fx, fy, fz};
   moment = {mx, my, mz};
+  if constexpr (WithVirial) *virial = ws;
 }
 
 /// Sums the per-bond buffers into Particles::force and Particles::torque (overwriting them), in
-/// the incidence order, so the result is the same bits for any thread count.
-void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles);
+/// the incidence order, so the result is the same bits for any thread count. with_virial: also
+/// Bonds::virial into Particles::virial (after a kernel pass that observed the bonds).
+void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles, bool with_virial = false);
 
 /// Sum of Bonds::energy over intact bonds (serial, fixed order). Call after a kernel with energy.
 double total_bond_energy(const Bonds& bonds);

@@ -45,12 +45,16 @@ inline void damp_particle(const Damping& damping, Particles& p, std::size_t k) {
 /// damp_particle, returning the energy (J) the damping forces take out over the two half kicks of
 /// velocity Verlet that use them: -dt F_damp.(v + dt F / (2 m)) (and the same for rotations), v
 /// being the mid-step velocity at the force evaluation and F the damped total force; exact for
-/// those kicks when no constraint acts on the particle.
-inline double damp_particle_energy(const Damping& damping, Particles& p, std::size_t k, double dt) {
+/// those kicks when no constraint acts on the particle. half_dt_over_mass = (dt/2) / m and
+/// half_dt_over_inertia = (dt/2) / J are the kick's own factors, passed in so that the pass that
+/// also kicks divides once.
+[[gnu::always_inline]] inline double damp_particle_energy(const Damping& damping, Particles& p, std::size_t k,
+                                                          double dt, double half_dt_over_mass,
+                                                          double half_dt_over_inertia) {
   const Vec3 f0 = p.force[k], m0 = p.torque[k];
   damp_particle(damping, p, k);
-  const Vec3 v_end = p.velocity[k] + (0.5 * dt / p.mass[k]) * p.force[k];
-  const Vec3 w_end = p.angular_velocity[k] + (0.5 * dt / p.inertia[k]) * p.torque[k];
+  const Vec3 v_end = p.velocity[k] + half_dt_over_mass * p.force[k];
+  const Vec3 w_end = p.angular_velocity[k] + half_dt_over_inertia * p.torque[k];
   return -dt * ((p.force[k] - f0).dot(v_end) + (p.torque[k] - m0).dot(w_end));
 }
 

@@ -40,12 +40,12 @@ void VerletIntegrator::evaluate_loads(bool with_energy) {
 
 namespace {
 // v += h F/m, w += h M/J for particle k, Times times over (each sum rounded on its own, as in
-// separate kicks): every kick of the step. The increments are computed once, in locals: through
-// the particle arrays the compiler would reload and divide again after each store.
+// separate kicks): every kick of the step, given h/m and h/J. The increments are computed once, in
+// locals: through the particle arrays the compiler would reload and divide again after each store.
 template <int Times = 1>
-inline void kick_particle(Particles& p, std::size_t k, double h) {
-  const Vec3 dv = (h / p.mass[k]) * p.force[k];
-  const Vec3 dw = (h / p.inertia[k]) * p.torque[k];
+inline void kick_particle(Particles& p, std::size_t k, double h_over_mass, double h_over_inertia) {
+  const Vec3 dv = h_over_mass * p.force[k];
+  const Vec3 dw = h_over_inertia * p.torque[k];
   Vec3 v = p.velocity[k], w = p.angular_velocity[k];
   for (int n = 0; n < Times; ++n) {
     v += dv;
@@ -61,13 +61,12 @@ void VerletIntegrator::kick() {
   const double half = 0.5 * dt_;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t k = 0; k < n; ++k) kick_particle(p, static_cast<std::size_t>(k), half);
+  for (std::ptrdiff_t k = 0; k < n; ++k) kick_particle(p, static_cast<std::size_t>(k), half / p.mass[k], half / p.inertia[k]);
 }
 
 template <int Kicks>
 void VerletIntegrator::finish_loads(bool accumulate) {
   Particles& p = model_.particles;
-  gather_bond_loads(model_.bonds, model_.incidence, p);
   constraints_.record_reactions(p);  // the undamped bond loads
   // Damping, constraints and kick in a second pass rather than in the gather's: there they slowed
   // the gather more than this pass costs (2 M silica: 37 + 13 ms against 58 ms in one loop; the
@@ -78,14 +77,17 @@ void VerletIntegrator::finish_loads(bool accumulate) {
   const double half = 0.5 * dt_;
   const bool book = accumulate && track_energy_ && damping.active();
   auto finish = [&](std::size_t k) {
+    // The kick's factors, shared with the damping's books (which had divided again: 2 M debonding
+    // step, 2026-12-14).
+    const double h_over_mass = half / p.mass[k], h_over_inertia = half / p.inertia[k];
     double taken = 0;
     if (book)
-      taken = damp_particle_energy(damping, p, k, dt_);
+      taken = damp_particle_energy(damping, p, k, dt_, h_over_mass, h_over_inertia);
     else if (damping.active())
       damp_particle(damping, p, k);
     constraints.zero_blocked(k, p.force[k], p.torque[k]);
     // Kicks = 2: the next step's first half kick too, from the same loads (step(false)).
-    if constexpr (Kicks > 0) kick_particle<Kicks>(p, k, half);
+    if constexpr (Kicks > 0) kick_particle<Kicks>(p, k, h_over_mass, h_over_inertia);
     return taken;
   };
   const auto n = static_cast<std::ptrdiff_t>(p.size());
@@ -104,6 +106,7 @@ void VerletIntegrator::initialise() {
   constraints_.enforce_velocities(model_.particles, time_);
   last_temperature_ = temperature_.value(time_);
   evaluate_loads(false);
+  gather_bond_loads(model_.bonds, model_.incidence, model_.particles, observe_virials_);
   finish_loads<0>(false);
 }
 
@@ -129,9 +132,13 @@ void VerletIntegrator::step(bool observed_after) {
   time_ = static_cast<double>(steps_) * dt_;  // no accumulated round-off in t
   constraints_.enforce_positions(p, time_);
   evaluate_loads(false);
-  // The hook sees the bond loads before the particles gather them (it reads only the bonds), so
-  // after a change only the bond pass is repeated, and the damping sees the loads the kick uses.
-  if (after_loads_ && after_loads_(steps_)) evaluate_bonds({temperature_.value(time_), false});
+  gather_bond_loads(model_.bonds, model_.incidence, p, observe_virials_);
+  // The hook sees the loads before the damping and the kick use them: after a change the bond
+  // pass and the gather are repeated, so the damping sees the loads the kick uses.
+  if (after_loads_ && after_loads_(steps_)) {
+    evaluate_bonds({temperature_.value(time_), false});
+    gather_bond_loads(model_.bonds, model_.incidence, p);
+  }
   if (observed_after)
     finish_loads<1>(true);
   else

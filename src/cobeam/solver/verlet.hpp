@@ -24,17 +24,18 @@ class VerletIntegrator {
   VerletIntegrator(Model& model, Constraints& constraints, Damping damping, PiecewiseLinear temperature_change,
                    double dt);
 
-  /// Called after the bond pass of every step, before the particles gather its loads (so it may
-  /// read the per-bond buffers, not Particles::force/torque). It may delete bonds or remove
-  /// particles (damage); returning true makes the integrator repeat the bond pass before the gather.
+  /// Called after the bond pass and the gather of every step, before the damping and the kick use
+  /// the loads (so it may read the per-bond buffers, Particles::force/torque and, when observed,
+  /// Particles::virial). It may delete bonds or remove particles (damage); returning true makes
+  /// the integrator repeat the bond pass and the gather.
   using AfterLoads = std::function<bool(std::int64_t step)>;
   void set_after_loads(AfterLoads hook) { after_loads_ = std::move(hook); }
   /// Accumulate the energy ledger (thermal work and damping dissipation every step; the thermal
   /// work makes the bond pass read the velocities too when the temperature changes). Spring
   /// dissipation and breakage are always kept.
   void track_energy(bool on) { track_energy_ = on; }
-  /// Have each step's force evaluation, the one the hook sees, fill Bonds::virial (for particle
-  /// stresses, damage/particle_removal.hpp); off by default.
+  /// Have each step's force evaluation, the one the hook sees, fill Bonds::virial and
+  /// Particles::virial (for particle stresses, damage/particle_removal.hpp); off by default.
   void observe_bond_virials(bool on) { observe_virials_ = on; }
   EnergyLedger& ledger() { return ledger_; }
   const EnergyLedger& ledger() const { return ledger_; }
@@ -61,7 +62,7 @@ class VerletIntegrator {
   void evaluate_bonds(const BondKernelOptions& options);
   // evaluate_bonds at the current time, and the thermal work since the last evaluation.
   void evaluate_loads(bool with_energy);
-  // The gather, the reactions, then per particle: damping, blocked components zeroed and Kicks
+  // After the gather: the reactions, then per particle: damping, blocked components zeroed and Kicks
   // half kicks (1: the step's second; 2: and the next step's first), then the velocity
   // constraints. accumulate: add this evaluation's damping power x dt to the ledger (once per step).
   template <int Kicks>
