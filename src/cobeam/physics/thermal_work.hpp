@@ -15,8 +15,7 @@
 namespace cobeam {
 
 /// One bond's share: tension T_b (N), growth dL_b (m), k_b (N/m), (v_j - v_i).n (m/s), dt (s).
-inline double bond_thermal_work(double tension, double growth, double axial_stiffness, double stretch_rate,
-                                double dt) {
+inline double bond_thermal_work(double tension, double growth, double axial_stiffness, double stretch_rate, double dt) {
   return -(tension + 0.5 * axial_stiffness * growth) * growth + 0.5 * dt * axial_stiffness * growth * stretch_rate;
 }
 

@@ -61,7 +61,8 @@ void VerletIntegrator::kick() {
   const double half = 0.5 * dt_;
   const auto n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t k = 0; k < n; ++k) kick_particle(p, static_cast<std::size_t>(k), half / p.mass[k], half / p.inertia[k]);
+  for (std::ptrdiff_t k = 0; k < n; ++k)
+    kick_particle(p, static_cast<std::size_t>(k), half / p.mass[k], half / p.inertia[k]);
 }
 
 template <int Kicks>
