@@ -150,18 +150,12 @@ void expect_observations_match(const Model& m, double step, double dt) {
   EXPECT_GT(std::abs(reference - thermal_work(p, b, 1.0, 1.0 - step, 0.0)), 1e6 * 64 * eps * magnitude_sum);
 }
 
-void give_velocities(Model& m) {
-  std::mt19937_64 rng(23);
-  std::uniform_real_distribution<double> u(-0.1, 0.1);
-  for (Vec3& v : m.particles.velocity) v = Vec3(u(rng), u(rng), u(rng));
-}
-
 TEST(BondKernel, ObservationsMatchTheReferencePasses) {
   const double dT = 7.0, step = 0.25, dt = 1e-4;
   for (std::size_t n : {5u, 13u, 203u, 0u}) {  // 0: all bonds
     Model m = deformed_cube();
     if (n > 0) truncate_bonds(m.bonds, n);
-    give_velocities(m);
+    test::give_velocities(m.particles, 0.1, 23);
     BondKernelOptions o{dT, false};
     o.observe = true, o.temperature_step = step, o.dt = dt;
     compute_bond_loads(m.particles, m.bonds, o);

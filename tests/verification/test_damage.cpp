@@ -134,9 +134,7 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   make_interface_springs(m, springs, c.inclusions);
   ASSERT_GT(m.springs.size(), 50u);
   shake(m, 5);
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> u(-0.1, 0.1);
-  for (Vec3& v : m.particles.velocity) v = Vec3(u(rng), u(rng), u(rng));
+  test::give_velocities(m.particles, 0.1, 9);
   BondKernelOptions o{40.0, false};
   o.observe = true, o.temperature_step = 0.5, o.dt = 1e-6;
   compute_bond_loads(m.particles, m.bonds, o);
