@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "cobeam/damage/bond_failure.hpp"
 #include "cobeam/damage/damage_process.hpp"
 #include "cobeam/damage/interface_setup.hpp"
 #include "cobeam/damage/particle_removal.hpp"
@@ -155,6 +156,53 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   }
   EXPECT_GT(spring_share, 0.0);
   EXPECT_NEAR(observed_thermal_work(m.bonds), thermal_work(m.particles, m.bonds, 40.0, 39.5, 1e-6), 1e-9 * shares);
+}
+
+// Rankine and RDEF in the same hook: RDEF must judge the stresses without the beams Rankine has
+// just deleted (their d . f is taken off the gathered sums). The reference: Rankine alone on a
+// copy of the same state, then the full Zhou tensor on what is left; the RDEF limit is put
+// halfway between two of those particles' values, as in the test above.
+TEST(Damage, RdefSeesTheStressesWithoutTheBeamsRankineDeletedInTheSameStep) {
+  Composite c = composite_cube();
+  Model& m = c.model;
+  shake(m, 13);
+  test::evaluate(m);
+  std::vector<double> peak;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k)
+    if (!m.bonds.broken[k]) peak.push_back(peak_fibre_stress(m.particles, m.bonds, k));
+  std::sort(peak.begin(), peak.end());
+  DamageSettings rankine;
+  rankine.rankine.enabled = true;
+  const double strength = peak[peak.size() * 19 / 20];  // the top 5 % of the beams fail
+  rankine.rankine.strength_within = {strength, strength};
+
+  Model after_rankine = m;
+  EnergyLedger ledger_a;
+  DamageProcess alone(after_rankine, rankine, StressVolume::sample, ledger_a);
+  alone.after_loads(1, 0.0, 0.0);
+  ASSERT_GT(alone.counts().broken_bonds, 20u);
+  const ParticleStress zhou = zhou_particle_stress(after_rankine, StressVolume::sample);
+  std::vector<double> sorted = zhou.first_invariant;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t cut = sorted.size() * 9 / 10;
+  DamageSettings both = rankine;
+  both.removal.enabled = true;
+  both.removal.limit = 0.5 * (sorted[cut] + sorted[cut + 1]);
+
+  EnergyLedger ledger_b;
+  DamageProcess together(m, both, StressVolume::sample, ledger_b);
+  together.after_loads(1, 0.0, 0.0);
+  EXPECT_EQ(together.counts().broken_bonds, alone.counts().broken_bonds);
+  std::size_t n_over = 0, removed = 0;
+  for (std::size_t q = 0; q < m.particles.size(); ++q) n_over += zhou.first_invariant[q] > both.removal.limit;
+  for (const RemovedParticle& r : together.removals()) {
+    if (r.orphan) continue;
+    ++removed;
+    EXPECT_GT(zhou.first_invariant[r.id], both.removal.limit) << "particle " << r.id;
+    EXPECT_NEAR(r.stress, zhou.first_invariant[r.id], 1e-9 * std::abs(both.removal.limit)) << "particle " << r.id;
+  }
+  ASSERT_GT(n_over, 10u);
+  EXPECT_EQ(removed, n_over);
 }
 
 // Heating a free composite with RDEF, Rankine failure of the matrix beams and DDZM springs at
