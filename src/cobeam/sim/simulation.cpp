@@ -621,14 +621,17 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   summary["threads"] = thread_count();
   summary["wall_seconds"] = wall;
   summary["loop_seconds"] = loop_seconds;
-  summary["memory"] = {{"model_bytes", footprint.total()},
-                       {"particles_bytes", footprint.particles},
-                       {"bonds_bytes", footprint.bonds},
-                       {"incidence_bytes", footprint.incidence},
-                       {"springs_bytes", footprint.springs},
-                       {"model_bytes_per_particle", static_cast<double>(footprint.total()) /
+  // The model's arrays as the run left them: the buffers that only some evaluations fill (the
+  // energies, the bond observations of a damage run) exist by now, unlike at the set-up's line.
+  const MemoryFootprint used = memory_footprint(model);
+  summary["memory"] = {{"model_bytes", used.total()},
+                       {"particles_bytes", used.particles},
+                       {"bonds_bytes", used.bonds},
+                       {"incidence_bytes", used.incidence},
+                       {"springs_bytes", used.springs},
+                       {"model_bytes_per_particle", static_cast<double>(used.total()) /
                                                         static_cast<double>(model.particles.size())},
-                       {"model_bytes_per_bond", static_cast<double>(footprint.total()) /
+                       {"model_bytes_per_bond", static_cast<double>(used.total()) /
                                                     static_cast<double>(std::max<std::size_t>(stats.bonds, 1))},
                        {"rss_before_loop_bytes", rss_before_loop},
                        {"peak_rss_bytes", peak_rss_bytes()}};
