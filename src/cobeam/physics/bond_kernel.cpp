@@ -86,7 +86,8 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
       i = bond_i[k], j = bond_j[k];
     // The chord in plain doubles: read from `in` after beam_lane, it kept `in` in memory (an
     // OpenMP simd array), and the lane loop was no longer vectorised.
-    const double cx = pos[3 * j] - pos[3 * i], cy = pos[3 * j + 1] - pos[3 * i + 1], cz = pos[3 * j + 2] - pos[3 * i + 2];
+    const double cx = pos[3 * j] - pos[3 * i], cy = pos[3 * j + 1] - pos[3 * i + 1],
+                 cz = pos[3 * j + 2] - pos[3 * i + 2];
     lanes::LaneIn in;
     in.chord = {cx, cy, cz};
     in.qv_i = {quat[4 * i], quat[4 * i + 1], quat[4 * i + 2]};
@@ -217,30 +218,29 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
     bonds.moment_on_j.assign(n, Vec3::Zero());
   }
   if (options.with_energy && bonds.energy.size() != n) bonds.energy.assign(n, 0.0);
-  if (options.observe && bonds.virial.size() != n) {
-    bonds.virial.assign(n, 0.0);
-    bonds.thermal_work.assign(n, 0.0);
-  }
+  if (options.observe) size_observations(bonds);
   if (bonds.size() > 0) bond_loop(particles, bonds, options);
 }
 
-void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles, bool with_virial) {
+namespace {
+template <bool WithVirial>
+void gather_all(const Bonds& bonds, const Incidence& incidence, Particles& particles) {
   const auto n = static_cast<std::ptrdiff_t>(particles.size());
-  if (!with_virial) {
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-    for (std::ptrdiff_t p = 0; p < n; ++p) {
-      const auto k = static_cast<std::size_t>(p);
-      gather_particle(bonds, incidence, k, particles.force[k], particles.torque[k]);
-    }
-    return;
-  }
-  COBEAM_VERIFY(bonds.virial.size() == bonds.size(), "the bonds were not observed by the kernels");
-  particles.virial.resize(particles.size());
+  double* virial = WithVirial ? particles.virial.data() : nullptr;
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t p = 0; p < n; ++p) {
     const auto k = static_cast<std::size_t>(p);
-    gather_particle<true>(bonds, incidence, k, particles.force[k], particles.torque[k], &particles.virial[k]);
+    gather_particle<WithVirial>(bonds, incidence, k, particles.force[k], particles.torque[k],
+                                WithVirial ? virial + k : nullptr);
   }
+}
+}  // namespace
+
+void gather_bond_loads(const Bonds& bonds, const Incidence& incidence, Particles& particles, bool with_virial) {
+  if (!with_virial) return gather_all<false>(bonds, incidence, particles);
+  COBEAM_VERIFY(bonds.virial.size() == bonds.size(), "the bonds were not observed by the kernels");
+  particles.virial.resize(particles.size());
+  gather_all<true>(bonds, incidence, particles);
 }
 
 double total_bond_energy(const Bonds& bonds) {

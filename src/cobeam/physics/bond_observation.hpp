@@ -31,6 +31,14 @@ COBEAM_INLINE BondObservation observe_bond(double cx, double cy, double cz, doub
           bond_thermal_work(fx * nx + fy * ny + fz * nz, growth, axial_stiffness, wx * nx + wy * ny + wz * nz, dt)};
 }
 
+/// Sizes Bonds::virial and thermal_work for a kernel pass that observes (each kernel fills only
+/// its own bonds' slots, so both kernels call this).
+inline void size_observations(Bonds& b) {
+  if (b.virial.size() == b.size()) return;
+  b.virial.assign(b.size(), 0.0);
+  b.thermal_work.assign(b.size(), 0.0);
+}
+
 /// Fills Bonds::virial[k] and thermal_work[k] from force_on_i[k] as stored (zero for a broken
 /// bond). For the bonds a kernel does not take through its lanes.
 inline void observe_stored_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_step, double dt) {

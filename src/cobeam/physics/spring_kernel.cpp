@@ -14,10 +14,7 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
   s.step_released.assign(s.size(), 0.0);
   s.step_broke.assign(s.size(), 0);
   if (with_energy && b.energy.size() != b.size()) b.energy.assign(b.size(), 0.0);
-  if (o.observe && b.virial.size() != b.size()) {
-    b.virial.assign(b.size(), 0.0);
-    b.thermal_work.assign(b.size(), 0.0);
-  }
+  if (o.observe) size_observations(b);
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
   for (std::ptrdiff_t q = 0; q < n; ++q) {
     const std::uint32_t k = s.bond[q];
