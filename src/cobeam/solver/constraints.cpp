@@ -47,6 +47,7 @@ FaceLayers find_face_layers(const Particles& p, const Box& box, double thickness
 
 Constraints::Constraints(const std::array<FaceSettings, 6>& faces, const FaceLayers& layers, std::size_t n)
     : faces_(faces), members_(layers.members), translation_mask_(n, 0), rotation_mask_(n, 0) {
+  reactions_.fill(Vec3::Zero());  // Eigen leaves a default-constructed Vec3 uninitialised
   for (int axis = 0; axis < 3; ++axis) {
     const auto lo = static_cast<std::size_t>(2 * axis), hi = lo + 1;
     if (faces_[lo].kind == FaceKind::free || faces_[hi].kind == FaceKind::free) continue;

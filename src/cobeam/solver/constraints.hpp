@@ -64,7 +64,7 @@ class Constraints {
   std::array<std::vector<std::uint32_t>, 6> members_;
   std::vector<std::uint32_t> constrained_;  // every particle with at least one blocked DOF
   std::vector<std::uint8_t> translation_mask_, rotation_mask_;  // bit a = axis a blocked/prescribed
-  std::array<Vec3, 6> reactions_{};
+  std::array<Vec3, 6> reactions_;  // zero until the first record_reactions
 };
 
 }  // namespace cobeam
