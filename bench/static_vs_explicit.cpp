@@ -120,7 +120,8 @@ Run static_thermal(Model& m, const Constraints& c, double dT, double tolerance) 
   StaticOptions o;
   o.residual_tolerance = tolerance;
   const double t0 = now();
-  const StaticResult s = solve_static(m, c, dT, 0.0, o);
+  m.particles.temperature.set_uniform(dT);
+  const StaticResult s = solve_static(m, c, 0.0, o);
   Run r;
   r.seconds = now() - t0;
   r.setup_seconds = s.setup_seconds;

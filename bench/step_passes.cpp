@@ -122,9 +122,12 @@ int main(int argc, char** argv) {
   std::string only;  // time only these passes (comma-separated names)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
-    if (key == "--rounds") rounds = std::stoi(argv[a + 1]);
-    else if (key == "--coordination") coordination = std::stod(argv[a + 1]);
-    else if (key == "--only") only = argv[a + 1];
+    if (key == "--rounds")
+      rounds = std::stoi(argv[a + 1]);
+    else if (key == "--coordination")
+      coordination = std::stod(argv[a + 1]);
+    else if (key == "--only")
+      only = argv[a + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", key.c_str());
       return 2;
@@ -160,19 +163,27 @@ int main(int argc, char** argv) {
   const double half = 0.5 * dt;
   std::vector<Pass> passes = {
       {"step", [&] { integrator.step(); }, {}},
-      {"10 steps / 10", [&] {
+      {"10 steps / 10",
+       [&] {
          for (int k = 0; k < 10; ++k) integrator.step();
-       }, {}, 10},
-      {"ahead 10 / 10", [&] {  // 9 steps with the next first kick joined to the last pass
+       },
+       {},
+       10},
+      {"ahead 10 / 10",
+       [&] {  // 9 steps with the next first kick joined to the last pass
          for (int k = 0; k < 10; ++k) integrator.step(k == 9);
-       }, {}, 10},
-      {"step's passes", [&] {
+       },
+       {},
+       10},
+      {"step's passes",
+       [&] {
          kick(p, half), drift(p, dt);
-         compute_bond_loads(p, m.bonds, {10.0, false});
+         compute_bond_loads(p, m.bonds, {});
          gather_bond_loads(m.bonds, m.incidence, p);
          damp_kick(p, {DampingKind::local, 0.5}, half);
-       }, {}},
-      {"bond pass", [&] { compute_bond_loads(p, m.bonds, {10.0, false}); }, {}},
+       },
+       {}},
+      {"bond pass", [&] { compute_bond_loads(p, m.bonds, {}); }, {}},
       {"gather", [&] { gather_bond_loads(m.bonds, m.incidence, p); }, {}},
       {"kick | drift", [&] { kick(p, half), drift(p, dt); }, {}},
       {"kick", [&] { kick(p, half); }, {}},
@@ -180,10 +191,26 @@ int main(int argc, char** argv) {
       {"kick+drift", [&] { kick_drift(p, dt); }, {}},
       {"gather | kick", [&] { gather_bond_loads(m.bonds, m.incidence, p), kick(p, half); }, {}},
       {"gather+kick", [&] { gather_kick(m, p, half); }, {}},
-      {"gather+damp", [&] { gather_damp(m, p, {DampingKind::local, 0.5}); }, {}},
-      {"damp", [&] { damp(p, {DampingKind::local, 0.5}); }, {}},
-      {"damp | kick", [&] { damp(p, {DampingKind::local, 0.5}), kick(p, half); }, {}},
-      {"damp+kick", [&] { damp_kick(p, {DampingKind::local, 0.5}, half); }, {}},
+      {"gather+damp",
+       [&] {
+         gather_damp(m, p, {DampingKind::local, 0.5});
+       },
+       {}},
+      {"damp",
+       [&] {
+         damp(p, {DampingKind::local, 0.5});
+       },
+       {}},
+      {"damp | kick",
+       [&] {
+         damp(p, {DampingKind::local, 0.5}), kick(p, half);
+       },
+       {}},
+      {"damp+kick",
+       [&] {
+         damp_kick(p, {DampingKind::local, 0.5}, half);
+       },
+       {}},
       {"gather again", [&] { gather_bond_loads(m.bonds, m.incidence, p); }, {}},
   };
   // Every pass starts from the same state (the particles and the bond buffers after the warm-up
@@ -196,7 +223,8 @@ int main(int argc, char** argv) {
       names.push_back(only.substr(at, comma - at));
       at = comma + 1;
     }
-    std::erase_if(passes, [&](const Pass& pass) { return std::find(names.begin(), names.end(), pass.name) == names.end(); });
+    std::erase_if(passes,
+                  [&](const Pass& pass) { return std::find(names.begin(), names.end(), pass.name) == names.end(); });
     if (passes.empty()) {
       std::fprintf(stderr, "--only %s: no such pass\n", only.c_str());
       return 2;

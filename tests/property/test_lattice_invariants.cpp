@@ -25,8 +25,8 @@
 #include "cobeam/solver/damping.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
-#include "support/thread_count.hpp"
 #include "support/lattice_sample.hpp"
+#include "support/thread_count.hpp"
 
 namespace cobeam {
 namespace {
@@ -37,7 +37,6 @@ using test::ThreadCount;
 #endif
 
 constexpr double kSide = 0.1;  // m
-
 
 /// Random displacement (up to `strain` x R per axis) and rotation (up to `angle` rad per axis) of
 /// every particle, from a fixed seed, in the particle order of the given count.
@@ -95,7 +94,6 @@ LoadScale load_scale(const Model& m) {
   return s;
 }
 
-
 // The bond kernel writes one slot per bond and the gather sums each particle's bonds in CSR order,
 // so neither depends on how the loops are split between threads. Compared: the particle forces and
 // torques (and the per-bond buffers) of one deformed state with 1, 2 and 3 threads. Tolerance: none,
@@ -108,7 +106,8 @@ TEST(LatticeInvariants, BondLoadsAreBitIdenticalForAnyThreadCount) {
   Model m = test::jittered_cube(kSide, 16);
   ASSERT_GT(m.particles.size(), 2000u);
   deform(m.particles, random_deformation(m.particles.size(), m.particles.mean_radius(), 1e-3, 1e-3, 11));
-  const BondKernelOptions options{3.0, true};
+  m.particles.temperature.set_uniform(3.0);
+  const BondKernelOptions options{true};
 
   std::vector<Vec3> force, torque, bond_force, bond_moment_i, bond_moment_j;
   std::vector<double> energy;
@@ -164,8 +163,8 @@ TEST(LatticeInvariants, DynamicRunIsBitIdenticalForOneAndTwoThreads) {
     EXPECT_EQ(ThreadCount::in_region(), threads);
     Model m = initial;
     Constraints constraints(faces, layers, m.particles.size());
-    VerletIntegrator integrator(m, constraints, {DampingKind::local, 0.3},
-                                PiecewiseLinear({0, steps * dt}, {0, 20.0}), dt);
+    VerletIntegrator integrator(m, constraints, {DampingKind::local, 0.3}, PiecewiseLinear({0, steps * dt}, {0, 20.0}),
+                                dt);
     integrator.initialise();
     for (int s = 0; s < steps; ++s) integrator.step();
     return Result{m.particles, constraints.reactions()};
@@ -212,8 +211,8 @@ TEST(LatticeInvariants, KickAheadGivesTheSameBits) {
   auto run = [&](bool kick_ahead) {
     Model m = initial;
     Constraints constraints(faces, layers, m.particles.size());
-    VerletIntegrator integrator(m, constraints, {DampingKind::local, 0.3},
-                                PiecewiseLinear({0, steps * dt}, {0, 20.0}), dt);
+    VerletIntegrator integrator(m, constraints, {DampingKind::local, 0.3}, PiecewiseLinear({0, steps * dt}, {0, 20.0}),
+                                dt);
     integrator.track_energy(true);
     integrator.initialise();
     for (int s = 1; s <= steps; ++s) {
@@ -268,8 +267,8 @@ TEST(LatticeInvariants, TotalForceAndMomentVanish) {
     force_scale += p.force[k].norm();
     moment_scale += p.torque[k].norm() + p.position[k].norm() * p.force[k].norm();
   }
-  std::printf("  sum F %.3g (scale %.3g, rel %.2g); sum M %.3g (scale %.3g, rel %.2g)\n", force.norm(),
-              force_scale, force.norm() / force_scale, moment.norm(), moment_scale, moment.norm() / moment_scale);
+  std::printf("  sum F %.3g (scale %.3g, rel %.2g); sum M %.3g (scale %.3g, rel %.2g)\n", force.norm(), force_scale,
+              force.norm() / force_scale, moment.norm(), moment_scale, moment.norm() / moment_scale);
   ASSERT_GT(force_scale, 0);
   EXPECT_LT(force.norm(), 1e-12 * force_scale);
   EXPECT_LT(moment.norm(), 1e-12 * moment_scale);

@@ -1,8 +1,8 @@
-// A bonded pair, first turned by a large rotation, then spun rigidly about a principal axis: with the correct orientation
-// update (q <- exp(dt w) q, w in the world frame) both end frames turn with the chord, so the beam
-// stays unbent. A body-frame update (q <- q exp(dt w)) turns the ends about R^T w instead and
-// bends the beam by ~ the spin angle (0.5 rad here). Centripetal loading is ~1e-12 of the bond's
-// scale, so the bound of 1e-6 rad on the bending rotation separates the two by five decades.
+// A bonded pair, first turned by a large rotation, then spun rigidly about a principal axis: with the correct
+// orientation update (q <- exp(dt w) q, w in the world frame) both end frames turn with the chord, so the beam stays
+// unbent. A body-frame update (q <- q exp(dt w)) turns the ends about R^T w instead and bends the beam by ~ the spin
+// angle (0.5 rad here). Centripetal loading is ~1e-12 of the bond's scale, so the bound of 1e-6 rad on the bending
+// rotation separates the two by five decades.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -44,7 +44,7 @@ TEST(RigidSpin, PairTurnedThenSpunStaysUnbent) {
     integrator.step();
     const Particles& p = m.particles;
     const Bonds& b = m.bonds;
-    const BeamGeometry g = beam_geometry(p, b, 0, 0.0);
+    const BeamGeometry g = beam_geometry(p, b, 0);
     const BeamStrain strain = beam_strain(g);
     worst_bend = std::max({worst_bend, strain.bend_i.norm(), strain.bend_j.norm(), std::abs(strain.twist)});
   }

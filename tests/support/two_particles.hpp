@@ -34,7 +34,8 @@ inline Model two_particle_model(double r = 1e-3, Vec3 axis = Vec3::UnitX(), Mate
 /// (the virials too, per bond and per particle; the thermal work is that of a zero temperature
 /// step).
 inline void evaluate(Model& m, double temperature_change = 0, bool energy = false) {
-  compute_bond_loads(m.particles, m.bonds, {temperature_change, energy, true});
+  m.particles.temperature.set_uniform(temperature_change);
+  compute_bond_loads(m.particles, m.bonds, {energy, true});
   gather_bond_loads(m.bonds, m.incidence, m.particles, true);
 }
 

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 
@@ -53,7 +54,7 @@ Model deformed_cube() {
 
 void truncate_bonds(Bonds& b, std::size_t n) {
   for (auto* v : {&b.i, &b.j}) v->resize(n);
-  for (auto* v : {&b.rest_length, &b.cte, &b.axial_stiffness, &b.bending_stiffness, &b.torsion_stiffness,
+  for (auto* v : {&b.rest_length, &b.cte, &b.cte_end_i, &b.axial_stiffness, &b.bending_stiffness, &b.torsion_stiffness,
                   &b.section_radius})
     v->resize(n);
   b.axis.resize(n);
@@ -61,7 +62,39 @@ void truncate_bonds(Bonds& b, std::size_t n) {
   b.force_on_i.clear(), b.moment_on_i.clear(), b.moment_on_j.clear(), b.energy.clear();
 }
 
-void expect_matches_beam_law(const Model& m, double dT) {
+// The free length by the series rule written out here, independently of Bonds::cte_end_i: each
+// half of the beam (length share R / (R_i + R_j), one material) expands by alpha dT of its own end.
+double series_free_length(const Model& m, std::size_t k, const TemperatureField& t) {
+  const Particles& p = m.particles;
+  const Bonds& b = m.bonds;
+  const std::size_t i = b.i[k], j = b.j[k];
+  const double ri = p.radius[i], rj = p.radius[j];
+  return b.rest_length[k] * (1.0 + b.cte[k] * (ri * t.at(i) + rj * t.at(j)) / (ri + rj));
+}
+double series_free_length(const Model& m, std::size_t k) { return series_free_length(m, k, m.particles.temperature); }
+
+// Its growth from the field `before` to the particles' own, by the same rule.
+double series_growth(const Model& m, std::size_t k, const TemperatureField& before) {
+  const Particles& p = m.particles;
+  const Bonds& b = m.bonds;
+  const std::size_t i = b.i[k], j = b.j[k];
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double di = p.temperature.at(i) - before.at(i), dj = p.temperature.at(j) - before.at(j);
+  return b.rest_length[k] * b.cte[k] * (ri * di + rj * dj) / (ri + rj);
+}
+
+// A field of random dT in [-20, 20] K per particle.
+TemperatureField random_field(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-20.0, 20.0);
+  std::vector<double> t(n);
+  for (double& v : t) v = u(rng);
+  TemperatureField f;
+  f.set_per_particle(std::move(t));
+  return f;
+}
+
+void expect_matches_beam_law(const Model& m) {
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
   ASSERT_EQ(b.force_on_i.size(), b.size());
@@ -70,7 +103,8 @@ void expect_matches_beam_law(const Model& m, double dT) {
       EXPECT_EQ(b.force_on_i[k].norm() + b.moment_on_i[k].norm() + b.moment_on_j[k].norm() + b.energy[k], 0.0);
       continue;
     }
-    const BeamGeometry g = beam_geometry(p, b, k, dT);
+    BeamGeometry g = beam_geometry(p, b, k);
+    g.free_length = series_free_length(m, k);
     const BeamStiffness s = beam_stiffness_of(b, k);
     const BeamStrain strain = beam_strain(g);
     const BeamLoad ref = beam_load(g, s, strain);
@@ -89,9 +123,9 @@ void expect_matches_beam_law(const Model& m, double dT) {
 TEST(BondKernel, MatchesTheBeamLawInEveryRegime) {
   Model m = deformed_cube();
   ASSERT_GT(m.bonds.size(), 1000u);
-  const double dT = 7.0;
-  compute_bond_loads(m.particles, m.bonds, {dT, true});
-  expect_matches_beam_law(m, dT);
+  m.particles.temperature.set_uniform(7.0);
+  compute_bond_loads(m.particles, m.bonds, {true});
+  expect_matches_beam_law(m);
 
   // The state really has bonds on both sides of the series range (else one path is untested).
   int large = 0;
@@ -108,9 +142,10 @@ TEST(BondKernel, ShortAndPartialBlocksMatchTheBeamLaw) {
   for (std::size_t n : {1u, 5u, 8u, 13u, 203u}) {
     Model m = deformed_cube();
     truncate_bonds(m.bonds, n);
-    compute_bond_loads(m.particles, m.bonds, {-3.0, true});
+    m.particles.temperature.set_uniform(-3.0);
+    compute_bond_loads(m.particles, m.bonds, {true});
     SCOPED_TRACE(n);
-    expect_matches_beam_law(m, -3.0);
+    expect_matches_beam_law(m);
   }
 }
 
@@ -120,8 +155,12 @@ TEST(BondKernel, ShortAndPartialBlocksMatchTheBeamLaw) {
 // term is a sizeable part of the work (checked, so that a kernel reading no velocities fails).
 // Tolerance: rounding only. Each product is within 64 eps of the sum of its terms' magnitudes
 // (|d||f| for the virial; |T g| + k g^2 + dt k |g| |v| for the work), and the ledger's sum within
-// 64 eps of the sum of those magnitudes over the bonds.
-void expect_observations_match(const Model& m, double step, double dt) {
+// 64 eps of the sum of those magnitudes over the bonds. With a temperature per particle the growth
+// g of the free length is itself a sum of terms L0 alpha dT of either sign, so it carries an
+// absolute round-off of order eps L0 |alpha| (|dT_i| + |dT_j| + |dT_i'| + |dT_j'|), which enters
+// the work through its derivative |T| + k |g| + dt k |v|: that product is added to the magnitude
+// (for those fields only).
+void expect_observations_match(const Model& m, const TemperatureField& before, double dt) {
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
   ASSERT_EQ(b.virial.size(), b.size());
@@ -137,31 +176,99 @@ void expect_observations_match(const Model& m, double step, double dt) {
     const Vec3 f = b.force_on_i[k];
     EXPECT_NEAR(b.virial[k], d.dot(f), 64 * eps * d.norm() * f.norm()) << "bond " << k;
     const Vec3 n = d.normalized();
-    const double g = b.rest_length[k] * b.cte[k] * step, kn = b.axial_stiffness[k];
+    const double g = series_growth(m, k, before), kn = b.axial_stiffness[k];
     const double rate = (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n);
-    const double magnitude =
-        std::abs(f.dot(n) * g) + kn * g * g + dt * kn * std::abs(g) * (p.velocity[b.j[k]] - p.velocity[b.i[k]]).norm();
+    const double speed = (p.velocity[b.j[k]] - p.velocity[b.i[k]]).norm();
+    const std::size_t i = b.i[k], j = b.j[k];
+    const bool uniform = p.temperature.uniform() && before.uniform();  // then g = L0 alpha (dT - dT')
+    const double g_scale = uniform ? 0.0
+                                   : b.rest_length[k] * std::abs(b.cte[k]) *
+                                         (std::abs(p.temperature.at(i)) + std::abs(p.temperature.at(j)) +
+                                          std::abs(before.at(i)) + std::abs(before.at(j)));
+    const double magnitude = std::abs(f.dot(n) * g) + kn * g * g + dt * kn * std::abs(g) * speed +
+                             (std::abs(f.dot(n)) + kn * std::abs(g) + dt * kn * speed) * g_scale;
     EXPECT_NEAR(b.thermal_work[k], bond_thermal_work(f.dot(n), g, kn, rate, dt), 64 * eps * magnitude) << "bond " << k;
     magnitude_sum += magnitude;
   }
-  const double reference = thermal_work(p, b, 1.0, 1.0 - step, dt);
+  const double reference = thermal_work(p, b, before, dt);
   EXPECT_NEAR(observed_thermal_work(b), reference, 64 * eps * magnitude_sum);
   // The kick term matters at this dt: leaving it out moves the sum by far more than the tolerance.
-  EXPECT_GT(std::abs(reference - thermal_work(p, b, 1.0, 1.0 - step, 0.0)), 1e6 * 64 * eps * magnitude_sum);
+  EXPECT_GT(std::abs(reference - thermal_work(p, b, before, 0.0)), 1e6 * 64 * eps * magnitude_sum);
 }
 
 TEST(BondKernel, ObservationsMatchTheReferencePasses) {
-  const double dT = 7.0, step = 0.25, dt = 1e-4;
+  const double dt = 1e-4;
+  TemperatureField before;
+  before.set_uniform(6.75);
   for (std::size_t n : {5u, 13u, 203u, 0u}) {  // 0: all bonds
     Model m = deformed_cube();
     if (n > 0) truncate_bonds(m.bonds, n);
     test::give_velocities(m.particles, 0.1, 23);
-    BondKernelOptions o{dT, false};
-    o.observe = true, o.temperature_step = step, o.dt = dt;
+    m.particles.temperature.set_uniform(7.0);
+    BondKernelOptions o{false};
+    o.observe = true, o.previous_temperature = &before, o.dt = dt;
     compute_bond_loads(m.particles, m.bonds, o);
     SCOPED_TRACE(n);
-    expect_observations_match(m, step, dt);
+    expect_observations_match(m, before, dt);
   }
+}
+
+// A temperature per particle: each half of a beam expands with its own end's dT. The lanes read
+// both ends' values; against the series rule written out in the test (series_free_length), with
+// the tolerances above. Every regime of the kernel is taken, as in the uniform tests.
+TEST(BondKernel, PerParticleTemperaturesMatchTheBeamLaw) {
+  for (std::size_t n : {5u, 203u, 0u}) {
+    Model m = deformed_cube();
+    if (n > 0) truncate_bonds(m.bonds, n);
+    m.particles.temperature = random_field(m.particles.size(), 3);
+    compute_bond_loads(m.particles, m.bonds, {true});
+    SCOPED_TRACE(n);
+    expect_matches_beam_law(m);
+  }
+}
+
+TEST(BondKernel, PerParticleObservationsMatchTheReferencePasses) {
+  const double dt = 1e-4;
+  for (bool uniform_before : {false, true}) {
+    Model m = deformed_cube();
+    test::give_velocities(m.particles, 0.1, 23);
+    TemperatureField before = random_field(m.particles.size(), 5);
+    if (uniform_before) before.set_uniform(-4.0);
+    m.particles.temperature = random_field(m.particles.size(), 7);
+    BondKernelOptions o{false};
+    o.observe = true, o.previous_temperature = &before, o.dt = dt;
+    compute_bond_loads(m.particles, m.bonds, o);
+    SCOPED_TRACE(uniform_before);
+    expect_observations_match(m, before, dt);
+  }
+}
+
+// Uniform fields take the lanes' one-dT path; the same dT on every particle as a per-particle field
+// takes the other path, whose free length is written so that equal ends give the same bits
+// (physics/bond_geometry.hpp). Every buffer, observations included, must be equal byte for byte.
+TEST(BondKernel, EqualPerParticleTemperaturesGiveTheUniformBits) {
+  Model uniform = deformed_cube();
+  test::give_velocities(uniform.particles, 0.1, 23);
+  Model spread = uniform;
+  TemperatureField before_uniform, before_spread;
+  before_uniform.set_uniform(6.75);
+  before_spread.set_per_particle(std::vector<double>(uniform.particles.size(), 6.75));
+  uniform.particles.temperature.set_uniform(7.0);
+  spread.particles.temperature.set_per_particle(std::vector<double>(uniform.particles.size(), 7.0));
+  BondKernelOptions o{true};
+  o.observe = true, o.dt = 1e-4;
+  o.previous_temperature = &before_uniform;
+  compute_bond_loads(uniform.particles, uniform.bonds, o);
+  o.previous_temperature = &before_spread;
+  compute_bond_loads(spread.particles, spread.bonds, o);
+  const Bonds &a = uniform.bonds, &b = spread.bonds;
+  const std::size_t n = a.size();
+  EXPECT_EQ(std::memcmp(a.force_on_i.data(), b.force_on_i.data(), n * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.moment_on_i.data(), b.moment_on_i.data(), n * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.moment_on_j.data(), b.moment_on_j.data(), n * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.energy.data(), b.energy.data(), n * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.virial.data(), b.virial.data(), n * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(a.thermal_work.data(), b.thermal_work.data(), n * sizeof(double)), 0);
 }
 
 }  // namespace

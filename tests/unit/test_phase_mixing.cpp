@@ -7,6 +7,7 @@
 
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/packing/bonding.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 
 namespace {
 
@@ -34,14 +35,15 @@ Bonds mixed_bond(MixingRules rules) {
   ModelBuildOptions o;
   o.gap_tolerance = 1e-9;
   o.mixing = rules;
-  const Model m = build_model(p, {material("a", 100e9, 0.6, 0.2, 1e-5), material("b", 300e9, 0.4, 0.3, 4e-5)}, {0, 1}, o);
+  const Model m =
+      build_model(p, {material("a", 100e9, 0.6, 0.2, 1e-5), material("b", 300e9, 0.4, 0.3, 4e-5)}, {0, 1}, o);
   return m.bonds;
 }
 
 TEST(PhaseMixing, HarmonicStiffnessAndSeriesCteByDefault) {
   const Bonds b = mixed_bond({});
   ASSERT_EQ(b.size(), 1u);
-  const double e = 2 * 100e9 * 300e9 / 400e9;  // 150 GPa
+  const double e = 2 * 100e9 * 300e9 / 400e9;   // 150 GPa
   const double a = 0.5 * (0.6 + 0.4) * 1.5e-3;  // r_mu mean x mean radius
   const double g = e / (2 * (1 + 0.25));
   EXPECT_DOUBLE_EQ(b.section_radius[0], a);
@@ -62,6 +64,21 @@ TEST(PhaseMixing, ArithmeticAndMatrixRules) {
   EXPECT_NEAR(matrix.torsion_stiffness[0], 2 * (100e9 / 2.4) * 0.25 * pi * std::pow(am, 4) / 3e-3,
               1e-12 * matrix.torsion_stiffness[0]);
   EXPECT_EQ(matrix.cte[0], 1e-5);
+}
+
+// With its two ends at different dT, each half of the bond expands with its own material over its
+// share of the length: R_i/(R_i + R_j) for the series and matrix rules, one half each for the
+// arithmetic mean. The end-i part of alpha, written out for the 1 mm / 2 mm pair.
+TEST(PhaseMixing, EachHalfOfABondCarriesItsOwnPartOfTheCte) {
+  EXPECT_NEAR(mixed_bond({}).cte_end_i[0], 1e-3 * 1e-5 / 3e-3, 1e-20);
+  EXPECT_NEAR(mixed_bond({StiffnessMixing::arithmetic, CteMixing::arithmetic}).cte_end_i[0], 0.5e-5, 1e-20);
+  EXPECT_NEAR(mixed_bond({StiffnessMixing::matrix, CteMixing::matrix}).cte_end_i[0], 1e-5 / 3, 1e-20);
+  // The free length at dT_i = 30 K, dT_j = -10 K against the two halves' expansions.
+  const Bonds b = mixed_bond({});
+  const double l0 = b.rest_length[0];
+  const double halves = l0 * (1e-3 * 1e-5 * 30.0 + 2e-3 * 4e-5 * -10.0) / 3e-3;
+  // free - L0 loses the digits of L0 against a growth of 1e-4 L0: about 1e-12 relative round-off.
+  EXPECT_NEAR(free_length(l0, b.cte[0], b.cte_end_i[0], 30.0, -10.0) - l0, halves, 1e-11 * std::abs(halves));
 }
 
 TEST(Probes, VolumeWeightedAverageCountAndSpread) {

@@ -136,8 +136,11 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   ASSERT_GT(m.springs.size(), 50u);
   shake(m, 5);
   test::give_velocities(m.particles, 0.1, 9);
-  BondKernelOptions o{40.0, false};
-  o.observe = true, o.temperature_step = 0.5, o.dt = 1e-6;
+  m.particles.temperature.set_uniform(40.0);
+  TemperatureField before;
+  before.set_uniform(39.5);
+  BondKernelOptions o{false};
+  o.observe = true, o.previous_temperature = &before, o.dt = 1e-6;
   compute_bond_loads(m.particles, m.bonds, o);
   compute_spring_loads(m.particles, m.bonds, m.springs, o);
   gather_bond_loads(m.bonds, m.incidence, m.particles, true);
@@ -155,7 +158,7 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
     if (m.bonds.law[k] == spring_law) spring_share += std::abs(m.bonds.thermal_work[k]);
   }
   EXPECT_GT(spring_share, 0.0);
-  EXPECT_NEAR(observed_thermal_work(m.bonds), thermal_work(m.particles, m.bonds, 40.0, 39.5, 1e-6), 1e-9 * shares);
+  EXPECT_NEAR(observed_thermal_work(m.bonds), thermal_work(m.particles, m.bonds, before, 1e-6), 1e-9 * shares);
 }
 
 // Rankine and RDEF in the same hook: RDEF must judge the stresses without the beams Rankine has
@@ -222,14 +225,14 @@ DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ra
   Model& m = c.model;
   DamageSettings settings;
   if (with_damage) {
-  settings.removal.enabled = true;
-  settings.removal.limit = 2.0e8;
-  settings.rankine.enabled = true;
-  settings.rankine.strength_within = {4.0e8, std::nullopt};
-  settings.interface.enabled = true;
-  settings.interface.strength = 5.0e7;
-  settings.interface.area = InterfaceSpringSettings::Area::beam;
-  make_interface_springs(m, settings.interface, c.inclusions);
+    settings.removal.enabled = true;
+    settings.removal.limit = 2.0e8;
+    settings.rankine.enabled = true;
+    settings.rankine.strength_within = {4.0e8, std::nullopt};
+    settings.interface.enabled = true;
+    settings.interface.strength = 5.0e7;
+    settings.interface.area = InterfaceSpringSettings::Area::beam;
+    make_interface_springs(m, settings.interface, c.inclusions);
   }
   Constraints free_body({}, FaceLayers{}, m.particles.size());
   VerletIntegrator integrator(m, free_body, damping, PiecewiseLinear({0.0, steps * dt}, {0.0, ramp_to}), dt);

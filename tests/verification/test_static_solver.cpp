@@ -19,11 +19,18 @@
 #include "cobeam/solver/static_solver.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
-#include "support/thread_count.hpp"
 #include "support/lattice_sample.hpp"
+#include "support/thread_count.hpp"
 
 namespace cobeam {
 namespace {
+
+// The model at a uniform dT, then solve_static.
+StaticResult solve_static_at(Model& m, const Constraints& c, double temperature_change, double time,
+                             const StaticOptions& o) {
+  m.particles.temperature.set_uniform(temperature_change);
+  return solve_static(m, c, time, o);
+}
 
 using test::same_bits;
 #ifdef _OPENMP
@@ -213,7 +220,7 @@ TEST(StaticSolver, MatchesFullyRelaxedExplicitDynamics) {
   Constraints static_constraints(faces, layers, p0.size());
   StaticOptions o;
   o.residual_tolerance = 1e-9;
-  const StaticResult s = solve_static(static_model, static_constraints, dT, ramp, o);
+  const StaticResult s = solve_static_at(static_model, static_constraints, dT, ramp, o);
   ASSERT_TRUE(s.converged) << "residual " << s.residual;
   EXPECT_LE(s.newton_iterations, 4);
   EXPECT_EQ(s.rigid_modes, 0);
@@ -252,7 +259,7 @@ TEST(StaticSolver, FreeThermalExpansionIsTheExactHomothety) {
   const double misfit = m.bonds.axial_stiffness[0] * m.bonds.rest_length[0] * alpha * dT;
   StaticOptions o;
   o.residual_tolerance = 1e-8;
-  const StaticResult s = solve_static(m, free_faces, dT, 0.0, o);
+  const StaticResult s = solve_static_at(m, free_faces, dT, 0.0, o);
   ASSERT_TRUE(s.converged) << "residual " << s.residual;
   EXPECT_EQ(s.rigid_modes, 6);
 
@@ -297,7 +304,7 @@ TEST(StaticSolver, FreeBodyHasNoRigidDriftAndMatchesExplicitDynamics) {
   const ParticleStress explicit_stress = zhou_particle_stress(explicit_model);
   StaticOptions o;
   o.residual_tolerance = 1e-9;
-  const StaticResult s = solve_static(static_model, none, dT, 0.0, o);
+  const StaticResult s = solve_static_at(static_model, none, dT, 0.0, o);
   ASSERT_TRUE(s.converged) << "residual " << s.residual;
   EXPECT_EQ(s.rigid_modes, 6);
 
@@ -389,7 +396,7 @@ TEST(StaticSolver, FloatingClusterIsABodyOfItsOwn) {
   for (Model& m : models) {
     const FaceLayers layers = find_face_layers(m.particles, m.box, 2 * r);
     constraints.emplace_back(faces, layers, m.particles.size());
-    results.push_back(solve_static(m, constraints.back(), 0.0, 0.0, o));
+    results.push_back(solve_static_at(m, constraints.back(), 0.0, 0.0, o));
     ASSERT_TRUE(results.back().converged) << "residual " << results.back().residual;
     constraints.back().record_reactions(m.particles);
   }
@@ -426,9 +433,9 @@ TEST(StaticSolver, PreconditionersAgree) {
   Model b = a;
   StaticOptions o;
   o.residual_tolerance = 1e-10;
-  const StaticResult mg = solve_static(a, c, 10.0, 0.0, o);
+  const StaticResult mg = solve_static_at(a, c, 10.0, 0.0, o);
   o.preconditioner = StaticPreconditioner::block_jacobi;
-  const StaticResult bj = solve_static(b, c, 10.0, 0.0, o);
+  const StaticResult bj = solve_static_at(b, c, 10.0, 0.0, o);
   ASSERT_TRUE(mg.converged && bj.converged);
   EXPECT_LT(3 * mg.linear_iterations, bj.linear_iterations);
   const std::vector<Vec3> ua = displacements(a.particles), ub = displacements(b.particles);
@@ -436,7 +443,6 @@ TEST(StaticSolver, PreconditionersAgree) {
   for (std::size_t k = 0; k < ua.size(); ++k) d = std::max(d, (ua[k] - ub[k]).norm());
   EXPECT_LT(d, 1e-8 * max_norm(ua));
 }
-
 
 // Every loop of the solver writes disjoint slots or reduces fixed chunks in a fixed order, so the
 // answer is the same bits for 1 and 2 threads (memcmp, no tolerance), for a constrained tensile
@@ -458,7 +464,7 @@ TEST(StaticSolver, BitIdenticalForOneAndTwoThreads) {
     for (int threads : {1, 2}) {
       ThreadCount tc(threads);
       runs.push_back(m);
-      const StaticResult s = solve_static(runs.back(), c, 10.0, 0.0, o);
+      const StaticResult s = solve_static_at(runs.back(), c, 10.0, 0.0, o);
       ASSERT_TRUE(s.converged);
     }
     const Particles &a = runs[0].particles, &b = runs[1].particles;

@@ -50,7 +50,7 @@ TensileResult static_tensile_test(Model& m, int axis, const FaceLayers& layers, 
   Constraints constraints(tensile_faces(axis, PiecewiseLinear::constant(o.strain * gauge)), layers, m.particles.size());
   StaticOptions so = o.static_solver;
   so.residual_tolerance = o.residual_tolerance;
-  const StaticResult s = solve_static(m, constraints, 0.0, 0.0, so);
+  const StaticResult s = solve_static(m, constraints, 0.0, so);
   constraints.record_reactions(m.particles);
   TensileResult r;
   r.axis = axis;

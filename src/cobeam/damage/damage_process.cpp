@@ -32,10 +32,11 @@ void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double t
   Particles& p = model_.particles;
   Bonds& b = model_.bonds;
   const Incidence& inc = model_.incidence;
-  double released = 0.5 * (p.mass[q] * p.velocity[q].squaredNorm() + p.inertia[q] * p.angular_velocity[q].squaredNorm());
+  double released =
+      0.5 * (p.mass[q] * p.velocity[q].squaredNorm() + p.inertia[q] * p.angular_velocity[q].squaredNorm());
   inc.for_each(q, [&](std::uint32_t k, bool) {
     if (b.broken[k]) return;
-    released += bond_energy(p, b, model_.springs, k, temperature);
+    released += bond_energy(p, b, model_.springs, k);
     if (b.law[k] == spring_law) spring_break_temperature_[model_.springs.index_of(k)] = temperature;
     b.broken[k] = 1;
     b.force_on_i[k].setZero();
@@ -99,7 +100,7 @@ bool DamageProcess::after_loads(std::int64_t step, double time, double temperatu
         failing_[k] = peak_fibre_stress(p, b, static_cast<std::size_t>(k)) > strength_[k];
     for (std::size_t k = 0; k < b.size(); ++k) {
       if (!failing_[k]) continue;
-      ledger_.breakage_energy += bond_energy(p, b, springs, k, temperature);
+      ledger_.breakage_energy += bond_energy(p, b, springs, k);
       if (settings_.removal.enabled) {  // RDEF below reads the stresses without this bond
         p.virial[b.i[k]] -= b.virial[k];
         p.virial[b.j[k]] -= b.virial[k];

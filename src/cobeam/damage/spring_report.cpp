@@ -10,8 +10,7 @@
 namespace cobeam {
 
 void write_interface_springs_csv(const std::filesystem::path& path, const Model& m,
-                                 const std::vector<double>& break_temperature, double temperature_change,
-                                 const CylinderAxis& axis) {
+                                 const std::vector<double>& break_temperature, const CylinderAxis& axis) {
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
   const InterfaceSprings& s = m.springs;
@@ -28,14 +27,15 @@ void write_interface_springs_csv(const std::filesystem::path& path, const Model&
     const Vec3 chord0 = (p.initial_position[j] - p.initial_position[i]).normalized();
     const double alignment = r > 0 ? std::abs(chord0.dot(radial / r)) : 0.0;
     SpringState state = s.state[q];  // a copy: evaluating must not advance the damage
-    const SpringGeometry g = spring_geometry(p, b, k, temperature_change);
+    const SpringGeometry g = spring_geometry(p, b, k);
     const SpringResult now = interface_spring_update(g, s.parameters[q], s.shear, state);
     const Vec3 mid = 0.5 * (p.position[i] + p.position[j]);
-    text += fmt::format("{},{},{},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n",
-                        q, k, i, j, int(p.phase[i]), int(p.phase[j]), mid.x(), mid.y(), mid.z(), r, alignment,
-                        s.parameters[q].normal_stiffness, s.parameters[q].critical_opening, now.opening,
-                        now.shear_opening, s.state[q].max_opening, s.state[q].damage, int(b.broken[k]),
-                        std::isnan(break_temperature[q]) ? std::string() : fmt::format("{:.6g}", break_temperature[q]));
+    text += fmt::format(
+        "{},{},{},{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.4f},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{},{}\n", q, k,
+        i, j, int(p.phase[i]), int(p.phase[j]), mid.x(), mid.y(), mid.z(), r, alignment,
+        s.parameters[q].normal_stiffness, s.parameters[q].critical_opening, now.opening, now.shear_opening,
+        s.state[q].max_opening, s.state[q].damage, int(b.broken[k]),
+        std::isnan(break_temperature[q]) ? std::string() : fmt::format("{:.6g}", break_temperature[q]));
   }
   io::write_file_atomically(path, text);
 }

@@ -13,7 +13,6 @@ namespace cobeam {
 /// `break_temperature`: per spring, the dT at which it broke (NaN: intact). `axis`: the fibre axis
 /// for the radial distance and the bond's alignment with the radial direction (|cos|, 1 = radial).
 void write_interface_springs_csv(const std::filesystem::path& path, const Model& model,
-                                 const std::vector<double>& break_temperature, double temperature_change,
-                                 const CylinderAxis& axis);
+                                 const std::vector<double>& break_temperature, const CylinderAxis& axis);
 
 }  // namespace cobeam

@@ -12,10 +12,14 @@ namespace cobeam {
 enum BondLaw : std::uint8_t { beam_law = 0, spring_law = 1 };
 
 struct Bonds {
-  std::vector<std::uint32_t> i, j;      // particle ids, i < j
-  std::vector<double> rest_length;      // L0, m: centre distance at creation (stress-free)
-  std::vector<double> cte;              // alpha_b, 1/K
-  std::vector<double> axial_stiffness;  // k_n = E A / L0, N/m
+  std::vector<std::uint32_t> i, j;  // particle ids, i < j
+  std::vector<double> rest_length;  // L0, m: centre distance at creation (stress-free)
+  std::vector<double> cte;          // alpha_b, 1/K
+  // The part of alpha_b that end i's half of the beam carries (the rest, alpha_b - cte_end_i, is
+  // end j's): with the two ends at different dT, the free length is
+  // L0 (1 + cte_end_i dT_i + (alpha_b - cte_end_i) dT_j) (physics/bond_geometry.hpp).
+  std::vector<double> cte_end_i;          // 1/K
+  std::vector<double> axial_stiffness;    // k_n = E A / L0, N/m
   std::vector<double> bending_stiffness;  // 2 E I / L0, N m (the "4EI/L, 2EI/L" moments are 2x and 1x it)
   std::vector<double> torsion_stiffness;  // S_n = G J / L0 = 2 G I / L0, N m
   std::vector<double> section_radius;     // a = r_mu (R_i + R_j)/2, m
@@ -39,7 +43,8 @@ struct Bonds {
 
   std::size_t size() const { return i.size(); }
   void reserve(std::size_t n) {
-    i.reserve(n), j.reserve(n), rest_length.reserve(n), cte.reserve(n), axial_stiffness.reserve(n);
+    i.reserve(n), j.reserve(n), rest_length.reserve(n), cte.reserve(n), cte_end_i.reserve(n),
+        axial_stiffness.reserve(n);
     bending_stiffness.reserve(n), torsion_stiffness.reserve(n), section_radius.reserve(n), axis.reserve(n);
     broken.reserve(n), law.reserve(n);
   }
@@ -58,9 +63,7 @@ struct Incidence {
   /// Throws if the bonds are not sorted by i.
   static Incidence build(const Bonds& bonds, std::size_t n_particles);
 
-  std::size_t degree(std::size_t p) const {
-    return (i_begin[p + 1] - i_begin[p]) + (j_offsets[p + 1] - j_offsets[p]);
-  }
+  std::size_t degree(std::size_t p) const { return (i_begin[p + 1] - i_begin[p]) + (j_offsets[p + 1] - j_offsets[p]); }
   /// visit(bond, is_i_end) for the bonds of particle p, in bond order.
   template <class Visit>
   void for_each(std::size_t p, Visit&& visit) const {

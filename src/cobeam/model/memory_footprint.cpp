@@ -22,11 +22,12 @@ MemoryFootprint memory_footprint(const Model& m) {
   const Incidence& c = m.incidence;
   const InterfaceSprings& s = m.springs;
   MemoryFootprint f;
-  f.particles = bytes(p.position, p.initial_position, p.velocity, p.orientation, p.angular_velocity, p.force,
-                      p.torque, p.virial, p.radius, p.mass, p.inertia, p.phase, p.alive);
-  f.bonds = bytes(b.i, b.j, b.rest_length, b.cte, b.axial_stiffness, b.bending_stiffness, b.torsion_stiffness,
-                  b.section_radius, b.axis, b.broken, b.law, b.force_on_i, b.moment_on_i, b.moment_on_j, b.energy,
-                  b.virial, b.thermal_work);
+  f.particles = bytes(p.position, p.initial_position, p.velocity, p.orientation, p.angular_velocity, p.force, p.torque,
+                      p.virial, p.radius, p.mass, p.inertia, p.phase, p.alive) +
+                p.temperature.bytes();
+  f.bonds = bytes(b.i, b.j, b.rest_length, b.cte, b.cte_end_i, b.axial_stiffness, b.bending_stiffness,
+                  b.torsion_stiffness, b.section_radius, b.axis, b.broken, b.law, b.force_on_i, b.moment_on_i,
+                  b.moment_on_j, b.energy, b.virial, b.thermal_work);
   f.incidence = bytes(c.i_begin, c.j_offsets, c.j_bond);
   f.springs = bytes(s.bond, s.parameters, s.state, s.dissipated, s.step_dissipated, s.step_released, s.step_broke);
   return f;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cobeam/core/vec.hpp"
+#include "cobeam/model/temperature_field.hpp"
 
 namespace cobeam {
 
@@ -22,11 +23,13 @@ struct Particles {
   // gather asked for it, from the bond kernel's observations (physics/bond_observation.hpp).
   std::vector<double> virial;
   // Properties.
-  std::vector<double> radius;   // m
-  std::vector<double> mass;     // kg (includes the density scale factor)
-  std::vector<double> inertia;  // kg m^2, isotropic (2/5) m R^2
+  std::vector<double> radius;       // m
+  std::vector<double> mass;         // kg (includes the density scale factor)
+  std::vector<double> inertia;      // kg m^2, isotropic (2/5) m R^2
   std::vector<std::uint8_t> phase;  // index into Model::materials
   std::vector<std::uint8_t> alive;  // 1 = in the system; 0 = removed (damage)
+  // dT of each particle, K (uniform unless a source sets one per particle).
+  TemperatureField temperature;
 
   std::size_t size() const { return position.size(); }
   double mean_radius() const {

@@ -16,14 +16,19 @@ namespace {
 // Parameters of a bond between two materials (METHOD.md section 3 defaults): CTE by the
 // length-weighted series rule, E_mu by the harmonic mean (series springs), r_mu and nu_mu by the
 // arithmetic mean. For one material these reduce to that material's values.
+// cte_end_i: the part of cte that end i's half carries when the ends' temperatures differ
+// (Bonds::cte_end_i): each half expands with its own material over its share of the length,
+// R_i / (R_i + R_j) for the series rule and the matrix rule, one half each for the arithmetic
+// mean (the rule of two equal halves).
 struct BondMaterial {
-  double youngs_modulus, shear_modulus, radius_ratio, cte;
+  double youngs_modulus, shear_modulus, radius_ratio, cte, cte_end_i;
 };
 BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rules, std::uint8_t phase_a,
                  std::uint8_t phase_b, double ra, double rb) {
   const Material& a = materials[phase_a];
   const Material& b = materials[phase_b];
-  if (phase_a == phase_b) return {a.youngs_modulus_micro, a.shear_modulus_micro(), a.radius_ratio, a.cte};
+  if (phase_a == phase_b)
+    return {a.youngs_modulus_micro, a.shear_modulus_micro(), a.radius_ratio, a.cte, ra * a.cte / (ra + rb)};
   const Material& matrix = materials[0];
   BondMaterial m{};
   switch (rules.stiffness) {
@@ -42,9 +47,18 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
     }
   }
   switch (rules.cte) {
-    case CteMixing::series: m.cte = (ra * a.cte + rb * b.cte) / (ra + rb); break;
-    case CteMixing::arithmetic: m.cte = 0.5 * (a.cte + b.cte); break;
-    case CteMixing::matrix: m.cte = matrix.cte; break;
+    case CteMixing::series:
+      m.cte = (ra * a.cte + rb * b.cte) / (ra + rb);
+      m.cte_end_i = ra * a.cte / (ra + rb);
+      break;
+    case CteMixing::arithmetic:
+      m.cte = 0.5 * (a.cte + b.cte);
+      m.cte_end_i = 0.5 * a.cte;
+      break;
+    case CteMixing::matrix:
+      m.cte = matrix.cte;
+      m.cte_end_i = ra * matrix.cte / (ra + rb);
+      break;
   }
   return m;
 }
@@ -55,8 +69,9 @@ ModelBuildOptions model_build_options(const Packing& packing, const BondingSetti
                                       bool correct_density_for_packing_fraction, double density_scale) {
   ModelBuildOptions o;
   const double diameter = 2.0 * packing.mean_radius();
-  o.gap_tolerance = bonding.coordination ? gap_tolerance_for_coordination(packing, *bonding.coordination, 0.5 * diameter)
-                                         : bonding.gap_tolerance * diameter;
+  o.gap_tolerance = bonding.coordination
+                        ? gap_tolerance_for_coordination(packing, *bonding.coordination, 0.5 * diameter)
+                        : bonding.gap_tolerance * diameter;
   o.correct_density_for_packing_fraction = correct_density_for_packing_fraction;
   o.density_scale = density_scale;
   o.locality_order = bonding.locality_order;
@@ -114,9 +129,9 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
   for (std::size_t k = 0; k < kept.size(); ++k) {
     const std::size_t src = kept[k];
     const Material& mat = materials[phase[src]];
-    const double density = (options.correct_density_for_packing_fraction ? mat.density / m.packing_fraction
-                                                                         : mat.density) *
-                           options.density_scale;
+    const double density =
+        (options.correct_density_for_packing_fraction ? mat.density / m.packing_fraction : mat.density) *
+        options.density_scale;
     const double r = packing.radius[src];
     p.position[k] = p.initial_position[k] = packing.centre[src];
     p.radius[k] = r;
@@ -139,6 +154,7 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     b.j.push_back(j);
     b.rest_length.push_back(length);
     b.cte.push_back(bm.cte);
+    b.cte_end_i.push_back(bm.cte_end_i);
     b.axial_stiffness.push_back(k.axial);
     b.bending_stiffness.push_back(k.bending);
     b.torsion_stiffness.push_back(k.torsion);

@@ -9,7 +9,7 @@
 
 namespace cobeam {
 
-double bond_energy(const Particles& particles, const Bonds& bonds, const InterfaceSprings& springs, std::size_t bond,
-                   double temperature_change);
+/// At the particles' temperature field.
+double bond_energy(const Particles& particles, const Bonds& bonds, const InterfaceSprings& springs, std::size_t bond);
 
 }  // namespace cobeam

@@ -1,8 +1,9 @@
+#include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/parallel.hpp"
-#include "cobeam/physics/bond_kernel.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "cobeam/physics/beam_bond.hpp"
 #include "cobeam/physics/beam_lanes.hpp"
@@ -31,8 +32,16 @@ struct BlockOut {
   alignas(64) double thermal_work[block];
 };
 
+// The temperatures the lanes read: a uniform field's dT and step, or per-particle arrays (now and,
+// when observed, at the previous evaluation).
+struct LaneTemperatures {
+  double change = 0, step = 0;     // K, uniform fields
+  const double* now = nullptr;     // K per particle; null: uniform
+  const double* before = nullptr;  // K per particle, with `now` and an observation
+};
+
 void exact_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOptions& o) {
-  const BeamGeometry g = beam_geometry(p, b, k, o.temperature_change);
+  const BeamGeometry g = beam_geometry(p, b, k);
   const BeamStiffness stiffness = beam_stiffness_of(b, k);
   const BeamStrain strain = beam_strain(g);
   const BeamLoad load = beam_load(g, stiffness, strain);
@@ -40,7 +49,7 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOpt
   b.moment_on_i[k] = load.moment_on_i;
   b.moment_on_j[k] = load.moment_on_j;
   if (o.with_energy) b.energy[k] = beam_energy(stiffness, strain);
-  if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
+  if (o.observe) observe_stored_bond(p, b, k, observed_growth(p, b, k, o.previous_temperature), o.dt);
 }
 
 /// Lanes of bonds k0 ... k0 + block - 1 (all must exist). When `store` is set and the block is
@@ -58,10 +67,14 @@ void exact_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOpt
 /// the baseline keep the 32-bit indices (both measured on this Zen 4, 2026-12-14).
 ///
 /// Observe: the lanes also read the particles' velocities and fill the bond observations.
-template <bool WideIndices, bool Observe>
+/// PerParticle: the lanes read the two ends' dT (LaneTemperatures::now) instead of one uniform dT.
+template <bool WideIndices, bool Observe, bool PerParticle>
 COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o,
-                                   bool store, BlockOut& out) {
-  const double temperature_change = o.temperature_change, temperature_step = o.temperature_step, dt = o.dt;
+                                   const LaneTemperatures& t, bool store, BlockOut& out) {
+  const double temperature_change = t.change, temperature_step = t.step, dt = o.dt;
+  const double* t_now = t.now;
+  const double* t_before = t.before;
+  const double* cte_end_i = b.cte_end_i.data();
   const double* pos = p.position.data()->data();
   const double* vel = p.velocity.data()->data();
   const double* quat = p.orientation.data()->coeffs().data();  // x, y, z, w
@@ -95,7 +108,13 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
     in.qv_j = {quat[4 * j], quat[4 * j + 1], quat[4 * j + 2]};
     in.qw_j = quat[4 * j + 3];
     in.axis = {axis[3 * k], axis[3 * k + 1], axis[3 * k + 2]};
-    in.free_length = rest_length[k] * (1.0 + cte[k] * temperature_change);
+    // A local, not read back from `in` after beam_lane (see the chord).
+    double free;
+    if constexpr (PerParticle)
+      free = free_length(rest_length[k], cte[k], cte_end_i[k], t_now[i], t_now[j]);
+    else
+      free = free_length(rest_length[k], cte[k], temperature_change);
+    in.free_length = free;
     in.axial = axial[k];
     in.bending = bending[k];
     in.torsion = torsion[k];
@@ -106,10 +125,14 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
     out.energy[l] = r.energy;
     out.exact[l] = r.exact;
     if constexpr (Observe) {
+      double growth;
+      if constexpr (PerParticle)
+        growth = free_length_growth(rest_length[k], cte[k], cte_end_i[k], t_now[i], t_now[j], t_before[i], t_before[j]);
+      else
+        growth = rest_length[k] * cte[k] * temperature_step;
       const BondObservation ob =
           observe_bond(cx, cy, cz, r.force_on_i.x, r.force_on_i.y, r.force_on_i.z, vel[3 * j] - vel[3 * i],
-                       vel[3 * j + 1] - vel[3 * i + 1], vel[3 * j + 2] - vel[3 * i + 2],
-                       rest_length[k] * cte[k] * temperature_step, axial[k], dt);
+                       vel[3 * j + 1] - vel[3 * i + 1], vel[3 * j + 2] - vel[3 * i + 2], growth, axial[k], dt);
       out.virial[l] = ob.virial;
       out.thermal_work[l] = ob.thermal_work;
     }
@@ -138,23 +161,33 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
 // Built for AVX-512 (x86-64-v4), AVX2+FMA (v3) and the baseline x86-64 (GCC's function
 // multiversioning: the loader picks the one the CPU runs). The versions' bits may differ from each
 // other (FMA contraction), never between thread counts: every thread runs the same version.
+// The four lane variants (observed or not, uniform or per-particle dT) of one index width.
+template <bool WideIndices>
+COBEAM_INLINE bool block_lanes_variant(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o,
+                                       const LaneTemperatures& t, bool store, BlockOut& out) {
+  if (t.now)
+    return o.observe ? block_lanes_for<WideIndices, true, true>(p, b, k0, o, t, store, out)
+                     : block_lanes_for<WideIndices, false, true>(p, b, k0, o, t, store, out);
+  return o.observe ? block_lanes_for<WideIndices, true, false>(p, b, k0, o, t, store, out)
+                   : block_lanes_for<WideIndices, false, false>(p, b, k0, o, t, store, out);
+}
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 [[gnu::target("arch=x86-64-v4")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0,
-                                                   const BondKernelOptions& o, bool store, BlockOut& out) {
-  return o.observe ? block_lanes_for<true, true>(p, b, k0, o, store, out)
-                   : block_lanes_for<true, false>(p, b, k0, o, store, out);
+                                                   const BondKernelOptions& o, const LaneTemperatures& t, bool store,
+                                                   BlockOut& out) {
+  return block_lanes_variant<true>(p, b, k0, o, t, store, out);
 }
 [[gnu::target("arch=x86-64-v3")]] bool block_lanes(const Particles& p, Bonds& b, std::size_t k0,
-                                                   const BondKernelOptions& o, bool store, BlockOut& out) {
-  return o.observe ? block_lanes_for<false, true>(p, b, k0, o, store, out)
-                   : block_lanes_for<false, false>(p, b, k0, o, store, out);
+                                                   const BondKernelOptions& o, const LaneTemperatures& t, bool store,
+                                                   BlockOut& out) {
+  return block_lanes_variant<false>(p, b, k0, o, t, store, out);
 }
 [[gnu::target("default")]]
 #endif
-bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o, bool store,
-                 BlockOut& out) {
-  return o.observe ? block_lanes_for<false, true>(p, b, k0, o, store, out)
-                   : block_lanes_for<false, false>(p, b, k0, o, store, out);
+bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, const BondKernelOptions& o, const LaneTemperatures& t,
+                 bool store, BlockOut& out) {
+  return block_lanes_variant<false>(p, b, k0, o, t, store, out);
 }
 
 void settle_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOptions& o, const BlockOut* out,
@@ -177,14 +210,14 @@ void settle_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOp
   }
 }
 
-void bond_loop(const Particles& p, Bonds& b, const BondKernelOptions& o) {
+void bond_loop(const Particles& p, Bonds& b, const BondKernelOptions& o, const LaneTemperatures& t) {
   const std::size_t n_bonds = b.size();
   if (n_bonds < block) {
     for (std::size_t k = 0; k < n_bonds; ++k) settle_bond(p, b, k, o, nullptr, 0);
     return;
   }
   const auto n_blocks = static_cast<std::ptrdiff_t>((n_bonds + block - 1) / block);
-#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n_bonds) >= parallel_min_items())
+#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n_bonds) >= parallel_min_items())
   for (std::ptrdiff_t blk = 0; blk < n_blocks; ++blk) {
     const std::size_t k0 = static_cast<std::size_t>(blk) * block;
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back
@@ -199,13 +232,25 @@ void bond_loop(const Particles& p, Bonds& b, const BondKernelOptions& o) {
         __builtin_prefetch(p.position[j].data());
         __builtin_prefetch(p.orientation[j].coeffs().data());
         if (o.observe) __builtin_prefetch(p.velocity[j].data());
+        if (t.now) __builtin_prefetch(t.now + j);
       }
     BlockOut out;
     // The common block, eight intact beams inside the series range, is stored by block_lanes.
-    if (block_lanes(p, b, start, o, start == k0, out)) continue;
+    if (block_lanes(p, b, start, o, t, start == k0, out)) continue;
     for (std::size_t k = k0; k < std::min(k0 + block, n_bonds); ++k)
       settle_bond(p, b, k, o, &out, static_cast<int>(k - start));
   }
+}
+
+// A field's values per particle: its own array, or `scratch` filled with its uniform value.
+const double* per_particle_values(const TemperatureField& f, std::size_t n, std::vector<double>& scratch) {
+  if (f.uniform()) {
+    scratch.assign(n, f.uniform_value());
+    return scratch.data();
+  }
+  COBEAM_VERIFY(f.per_particle().size() == n,
+                "temperature field of " << f.per_particle().size() << " values for " << n << " particles");
+  return f.per_particle().data();
 }
 
 }  // namespace
@@ -219,7 +264,19 @@ void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKern
   }
   if (options.with_energy && bonds.energy.size() != n) bonds.energy.assign(n, 0.0);
   if (options.observe) size_observations(bonds);
-  if (bonds.size() > 0) bond_loop(particles, bonds, options);
+  if (bonds.size() == 0) return;
+  const TemperatureField& now = particles.temperature;
+  const TemperatureField* before = options.observe ? options.previous_temperature : nullptr;
+  LaneTemperatures t;
+  std::vector<double> now_scratch, before_scratch;
+  if (now.uniform() && (!before || before->uniform())) {
+    t.change = now.uniform_value();
+    t.step = before ? t.change - before->uniform_value() : 0.0;
+  } else {
+    t.now = per_particle_values(now, particles.size(), now_scratch);
+    t.before = before ? per_particle_values(*before, particles.size(), before_scratch) : t.now;  // no step
+  }
+  bond_loop(particles, bonds, options, t);
 }
 
 namespace {

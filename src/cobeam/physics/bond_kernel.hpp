@@ -7,15 +7,16 @@
 
 namespace cobeam {
 
+/// The free lengths follow the particles' temperature field (Particles::temperature; paper eq. 7,
+/// each half of a beam at its own end's dT: physics/bond_geometry.hpp).
 struct BondKernelOptions {
-  double temperature_change = 0;  // uniform dT, K; free length L0 (1 + alpha dT) (paper eq. 7)
-  bool with_energy = false;       // also fill Bonds::energy
+  bool with_energy = false;  // also fill Bonds::energy
   // Also fill Bonds::virial and Bonds::thermal_work (physics/bond_observation.hpp): the latter for
-  // a step of the temperature change from temperature_change - temperature_step, with the
+  // the step from the field `previous_temperature` (null: no step) to the particles' own, with the
   // particles' current velocities and time step dt (0: no kick term).
   bool observe = false;
-  double temperature_step = 0;  // K
-  double dt = 0;                // s
+  const TemperatureField* previous_temperature = nullptr;
+  double dt = 0;  // s
 };
 
 /// Evaluates every intact bond at the particles' current state.

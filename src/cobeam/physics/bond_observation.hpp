@@ -10,6 +10,7 @@
 #include "cobeam/model/bonds.hpp"
 #include "cobeam/model/particles.hpp"
 #include "cobeam/physics/beam_bond.hpp"  // COBEAM_INLINE
+#include "cobeam/physics/bond_geometry.hpp"
 #include "cobeam/physics/thermal_work.hpp"
 
 namespace cobeam {
@@ -39,9 +40,15 @@ inline void size_observations(Bonds& b) {
   b.thermal_work.assign(b.size(), 0.0);
 }
 
+/// The growth of bond k's free length over the observed temperature step (0 without a previous field).
+inline double observed_growth(const Particles& p, const Bonds& b, std::size_t k, const TemperatureField* previous) {
+  return previous ? free_length_growth(b, k, p.temperature, *previous) : 0.0;
+}
+
 /// Fills Bonds::virial[k] and thermal_work[k] from force_on_i[k] as stored (zero for a broken
-/// bond). For the bonds a kernel does not take through its lanes.
-inline void observe_stored_bond(const Particles& p, Bonds& b, std::size_t k, double temperature_step, double dt) {
+/// bond), for the free-length growth `growth` (observed_growth). For the bonds a kernel does not
+/// take through its lanes.
+inline void observe_stored_bond(const Particles& p, Bonds& b, std::size_t k, double growth, double dt) {
   if (b.broken[k]) {
     b.virial[k] = 0;
     b.thermal_work[k] = 0;
@@ -49,8 +56,8 @@ inline void observe_stored_bond(const Particles& p, Bonds& b, std::size_t k, dou
   }
   const std::size_t i = b.i[k], j = b.j[k];
   const Vec3 c = p.position[j] - p.position[i], f = b.force_on_i[k], w = p.velocity[j] - p.velocity[i];
-  const BondObservation o = observe_bond(c.x(), c.y(), c.z(), f.x(), f.y(), f.z(), w.x(), w.y(), w.z(),
-                                         b.rest_length[k] * b.cte[k] * temperature_step, b.axial_stiffness[k], dt);
+  const BondObservation o =
+      observe_bond(c.x(), c.y(), c.z(), f.x(), f.y(), f.z(), w.x(), w.y(), w.z(), growth, b.axial_stiffness[k], dt);
   b.virial[k] = o.virial;
   b.thermal_work[k] = o.thermal_work;
 }

@@ -7,7 +7,6 @@
 namespace cobeam {
 
 SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, const BondKernelOptions& o) {
-  const double temperature_change = o.temperature_change;
   const bool with_energy = o.with_energy;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
   s.step_dissipated.assign(s.size(), 0.0);
@@ -23,10 +22,10 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
       b.moment_on_i[k].setZero();
       b.moment_on_j[k].setZero();
       if (with_energy) b.energy[k] = 0;
-      if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
+      if (o.observe) observe_stored_bond(p, b, k, observed_growth(p, b, k, o.previous_temperature), o.dt);
       continue;
     }
-    const SpringGeometry g = spring_geometry(p, b, k, temperature_change);
+    const SpringGeometry g = spring_geometry(p, b, k);
     const SpringResult r = interface_spring_update(g, s.parameters[q], s.shear, s.state[q]);
     s.dissipated[q] += r.dissipated;
     s.step_dissipated[q] = r.dissipated;
@@ -38,14 +37,14 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
       b.moment_on_i[k].setZero();
       b.moment_on_j[k].setZero();
       if (with_energy) b.energy[k] = 0;
-      if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
+      if (o.observe) observe_stored_bond(p, b, k, observed_growth(p, b, k, o.previous_temperature), o.dt);
       continue;
     }
     b.force_on_i[k] = r.force_on_i;
     b.moment_on_i[k] = r.moment_on_i;
     b.moment_on_j[k] = r.moment_on_j;
     if (with_energy) b.energy[k] = r.energy;
-    if (o.observe) observe_stored_bond(p, b, k, o.temperature_step, o.dt);
+    if (o.observe) observe_stored_bond(p, b, k, observed_growth(p, b, k, o.previous_temperature), o.dt);
   }
   SpringPassTotals t;
   for (std::size_t q = 0; q < s.size(); ++q) {

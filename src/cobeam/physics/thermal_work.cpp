@@ -2,19 +2,18 @@
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/parallel.hpp"
+#include "cobeam/physics/bond_geometry.hpp"
 
 namespace cobeam {
 
-double thermal_work(const Particles& p, const Bonds& b, double temperature_change_new, double temperature_change_old,
-                    double dt) {
-  const double step = temperature_change_new - temperature_change_old;
-  if (step == 0) return 0.0;
+double thermal_work(const Particles& p, const Bonds& b, const TemperatureField& before, double dt) {
+  if (p.temperature == before) return 0.0;
   return deterministic_sum(static_cast<std::ptrdiff_t>(b.size()), [&](std::ptrdiff_t k) {
     if (b.broken[k]) return 0.0;
     const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
     const Vec3 n = d / d.norm();
-    return bond_thermal_work(b.force_on_i[k].dot(n), b.rest_length[k] * b.cte[k] * step, b.axial_stiffness[k],
-                             (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n), dt);
+    return bond_thermal_work(b.force_on_i[k].dot(n), free_length_growth(b, k, p.temperature, before),
+                             b.axial_stiffness[k], (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n), dt);
   });
 }
 

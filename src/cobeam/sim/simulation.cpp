@@ -14,28 +14,29 @@
 #include <omp.h>
 #endif
 
+#include "cobeam/analytic/effective_properties.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/core/progress.hpp"
-#include "cobeam/io/atomic_file.hpp"
-#include "cobeam/io/csv_writer.hpp"
-#include "cobeam/analytic/effective_properties.hpp"
 #include "cobeam/damage/crack_analysis.hpp"
 #include "cobeam/damage/damage_process.hpp"
 #include "cobeam/damage/interface_setup.hpp"
 #include "cobeam/damage/spring_report.hpp"
+#include "cobeam/io/atomic_file.hpp"
+#include "cobeam/io/csv_writer.hpp"
 #include "cobeam/io/vtu_writer.hpp"
 #include "cobeam/measure/face_measure.hpp"
-#include "cobeam/model/memory_footprint.hpp"
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/measure/slice.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
+#include "cobeam/model/memory_footprint.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_source.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/solver/static_solver.hpp"
 #include "cobeam/solver/timestep.hpp"
 #include "cobeam/solver/verlet.hpp"
+#include "cobeam/thermal/uniform_history.hpp"
 
 namespace cobeam {
 namespace fs = std::filesystem;
@@ -91,7 +92,10 @@ CylinderAxis crack_axis(const std::vector<Inclusion>& inclusions, const Box& box
 class FrameWriter {
  public:
   FrameWriter(const fs::path& out, std::optional<SliceSettings> slice, StressVolume volume)
-      : dir_(out / "vtu"), slice_dir_(out / "slices"), series_((out / "particles.pvd").string()), slice_(slice),
+      : dir_(out / "vtu"),
+        slice_dir_(out / "slices"),
+        series_((out / "particles.pvd").string()),
+        slice_(slice),
         volume_(volume) {
     fs::create_directories(dir_);
     if (slice_) fs::create_directories(slice_dir_);
@@ -227,7 +231,8 @@ nlohmann::json probe_json(const ProbeValue& v) {
           {"mean_stress", v.mean},
           {"von_mises", v.von_mises},
           {"trace_std", v.first_invariant_std},
-          {"tensor", {{"xx", t(0, 0)}, {"yy", t(1, 1)}, {"zz", t(2, 2)}, {"yz", t(1, 2)}, {"xz", t(0, 2)}, {"xy", t(0, 1)}}}};
+          {"tensor",
+           {{"xx", t(0, 0)}, {"yy", t(1, 1)}, {"zz", t(2, 2)}, {"yz", t(1, 2)}, {"xz", t(0, 2)}, {"xy", t(0, 1)}}}};
 }
 
 }  // namespace
@@ -252,8 +257,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
 
   // Model.
   const Packing packing = make_packing(s.packing);
-  ModelBuildOptions build = model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction,
-                                                s.density_scale);
+  ModelBuildOptions build =
+      model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction, s.density_scale);
   build.mixing = s.mixing;
   Model model = build_model(packing, s.materials, assign_phases(packing, s.inclusions), build);
   const nlohmann::json phases = phase_report(model, s);
@@ -280,10 +285,11 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     if (r.springs == 0)
       log::warn("damage.interface: no bond joins two phases, so there is no interface spring");
     else
-      log::info("interface: {} DDZM springs, mean K0 {:.4g} N/m, mean u_c {:.4g} m (peak force {:.4g} N), A_s {:.4g} m^2 "
-                "({}), work to break them all {:.4g} J",
-                r.springs, r.mean_stiffness, r.mean_critical_opening, r.mean_peak_force, r.mean_area, r.area_source,
-                r.total_fracture_work);
+      log::info(
+          "interface: {} DDZM springs, mean K0 {:.4g} N/m, mean u_c {:.4g} m (peak force {:.4g} N), A_s {:.4g} m^2 "
+          "({}), work to break them all {:.4g} J",
+          r.springs, r.mean_stiffness, r.mean_critical_opening, r.mean_peak_force, r.mean_area, r.area_source,
+          r.total_fracture_work);
   }
 
   // Boundary conditions.
@@ -295,7 +301,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     const auto fi = static_cast<std::size_t>(f);
     layer_json[std::string(face_names[fi])] = layers.members[fi].size();
     if (layers.members[fi].empty())
-      log::warn("face layer {} is empty (thickness {:g} m): its measurements are meaningless", face_names[fi], thickness);
+      log::warn("face layer {} is empty (thickness {:g} m): its measurements are meaningless", face_names[fi],
+                thickness);
   }
   log::info("face layers (thickness {:.4g} m): {}", thickness, layer_json.dump());
 
@@ -321,8 +328,7 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     cte = macro_cte(faces, temperature);
     std::vector<double> row{static_cast<double>(step), time, temperature};
     for (double u : faces.mean_displacement) row.push_back(u);
-    for (int f = 0; f < 6; ++f)
-      row.push_back(constraints.reactions()[static_cast<std::size_t>(f)][face_axis(f)]);
+    for (int f = 0; f < 6; ++f) row.push_back(constraints.reactions()[static_cast<std::size_t>(f)][face_axis(f)]);
     for (int a = 0; a < 3; ++a) row.push_back(cte[a]);
     row.push_back(kinetic);
     row.push_back(elastic);
@@ -359,30 +365,34 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     // A sequence of equilibria at evenly spaced load times up to the end of the load tables.
     const double end = s.static_solver.load_time.value_or(final_load_time(s));
     const int increments = s.static_solver.increments;
-    log::info("solver: static, {} increment{} up to the loads at t = {:g} s", increments, increments > 1 ? "s" : "", end);
+    log::info("solver: static, {} increment{} up to the loads at t = {:g} s", increments, increments > 1 ? "s" : "",
+              end);
     frames.write(model, 0, 0.0, s.temperature_change.value(0.0));
     temperature = s.temperature_change.value(0.0);
     observe(0);
     for (int k = 1; k <= increments; ++k) {
       time = end * k / increments;
-      temperature = s.temperature_change.value(time);
-      const StaticResult r = solve_static(model, constraints, temperature, time, s.static_solver.options);
-      compute_bond_loads(model.particles, model.bonds, {temperature, true});
+      UniformHistory(s.temperature_change).apply(time, model.particles);
+      temperature = model.particles.temperature.mean();
+      const StaticResult r = solve_static(model, constraints, time, s.static_solver.options);
+      compute_bond_loads(model.particles, model.bonds, {true});
       elastic = total_bond_energy(model.bonds);
       gather_bond_loads(model.bonds, model.incidence, model.particles);
       constraints.record_reactions(model.particles);
       observe(k);
       frames.write(model, k, time, temperature);
-      log::info("increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
-                "{:.2f} s set-up, {:.2f} s solve",
-                k, increments, temperature, r.newton_iterations, r.linear_iterations, r.residual, r.moment_residual,
-                r.setup_seconds, r.solve_seconds);
+      log::info(
+          "increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
+          "{:.2f} s set-up, {:.2f} s solve",
+          k, increments, temperature, r.newton_iterations, r.linear_iterations, r.residual, r.moment_residual,
+          r.setup_seconds, r.solve_seconds);
       if (!r.converged)
-        throw UserError(fmt::format("static solver: increment {} did not converge (residual {:.3g} > tolerance {:.3g} "
-                                    "after {} Newton iterations); raise static.max_newton_iterations or "
-                                    "static.max_linear_iterations, or check the constraints",
-                                    k, std::max(r.residual, r.moment_residual), s.static_solver.options.residual_tolerance,
-                                    r.newton_iterations));
+        throw UserError(
+            fmt::format("static solver: increment {} did not converge (residual {:.3g} > tolerance {:.3g} "
+                        "after {} Newton iterations); raise static.max_newton_iterations or "
+                        "static.max_linear_iterations, or check the constraints",
+                        k, std::max(r.residual, r.moment_residual), s.static_solver.options.residual_tolerance,
+                        r.newton_iterations));
       loading["increments"].push_back({{"time", time},
                                        {"temperature_change", temperature},
                                        {"newton_iterations", r.newton_iterations},
@@ -404,17 +414,17 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     const TimeStepEstimate est = estimate_critical_time_step(model, s.power_iterations);
     double dt = s.dt.value_or(s.safety_factor * est.critical);
     if (s.dt && *s.dt > est.critical && !s.allow_unstable_dt)
-      throw UserError(fmt::format("dynamics.dt = {:g} s exceeds the critical time step estimate {:g} s "
-                                  "(2 / omega_max by power iteration); use a smaller dt, dt = \"auto\", "
-                                  "or set dynamics.allow_unstable_dt = true to accept the risk",
-                                  *s.dt, est.critical));
+      throw UserError(
+          fmt::format("dynamics.dt = {:g} s exceeds the critical time step estimate {:g} s "
+                      "(2 / omega_max by power iteration); use a smaller dt, dt = \"auto\", "
+                      "or set dynamics.allow_unstable_dt = true to accept the risk",
+                      *s.dt, est.critical));
     const std::int64_t planned = s.steps > 0 ? s.steps : static_cast<std::int64_t>(std::ceil(s.duration / dt - 1e-9));
     const bool truncated = s.max_steps > 0 && s.max_steps < planned;
     steps = truncated ? s.max_steps : planned;
     if (truncated) log::warn("--max-steps {}: stopping after {} of the {} planned steps", s.max_steps, steps, planned);
     log::info("time step: {:.4g} s (critical estimate {:.4g} s, sqrt(m/k_n) {:.4g} s); {} steps, {:.4g} s simulated",
               dt, est.critical, est.characteristic, steps, static_cast<double>(steps) * dt);
-
 
     PiecewiseLinear temperature_table = s.temperature_change;
     if (s.temperature_ramp_per_step) {
@@ -424,23 +434,26 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
       log::info("temperature: ramp of {:g} K per step to {:g} K, reached after {:.0f} steps ({:.4g} s), then held",
                 r.per_step, r.to, ramp_steps, ramp_steps * dt);
       if (static_cast<double>(steps) < ramp_steps)
-        log::info("the run stops after {} steps, at dT = {:.4g} K", steps, temperature_table.value(static_cast<double>(steps) * dt));
+        log::info("the run stops after {} steps, at dT = {:.4g} K", steps,
+                  temperature_table.value(static_cast<double>(steps) * dt));
     }
     VerletIntegrator integrator(model, constraints, s.damping, temperature_table, dt);
     integrator.track_energy(with_ledger);
     if (with_damage) {
       damage.emplace(model, s.damage, s.stress_volume, integrator.ledger());
       integrator.observe_bond_virials(s.damage.removal.enabled);  // RDEF's particle stresses
-      integrator.set_after_loads(
-          [&](std::int64_t step) { return damage->after_loads(step, integrator.time(), integrator.temperature_change()); });
+      integrator.set_after_loads([&](std::int64_t step) {
+        return damage->after_loads(step, integrator.time(), integrator.temperature_change());
+      });
     }
     DamageCounts logged{};
     if (with_ledger || with_damage)
       extra_columns = [&](std::vector<double>& row) {
         if (with_ledger) {
           const EnergyLedger& l = integrator.ledger();
-          row.insert(row.end(), {l.thermal_work, l.damping_dissipation, l.interface_dissipation, l.breakage_energy,
-                                 l.removal_energy, initial_energy + l.thermal_work - (elastic + kinetic + l.dissipated())});
+          row.insert(row.end(),
+                     {l.thermal_work, l.damping_dissipation, l.interface_dissipation, l.breakage_energy,
+                      l.removal_energy, initial_energy + l.thermal_work - (elastic + kinetic + l.dissipated())});
         }
         if (with_damage) {
           const DamageCounts c = damage->counts();
@@ -449,10 +462,11 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
                                  static_cast<double>(c.springs_damaged), static_cast<double>(c.springs_broken)});
           if (c.removed_particles != logged.removed_particles || c.broken_bonds != logged.broken_bonds ||
               c.springs_damaged != logged.springs_damaged || c.springs_broken != logged.springs_broken)
-            log::info("damage at step {:.0f}, dT = {:.5g} K: {} particles removed ({} orphans, mass fraction {:.3g}), "
-                      "{} bonds broken, interface springs {} damaged / {} broken of {}",
-                      row[0], temperature, c.removed_particles, c.orphan_particles, c.removed_mass_fraction,
-                      c.broken_bonds, c.springs_damaged, c.springs_broken, c.springs_total);
+            log::info(
+                "damage at step {:.0f}, dT = {:.5g} K: {} particles removed ({} orphans, mass fraction {:.3g}), "
+                "{} bonds broken, interface springs {} damaged / {} broken of {}",
+                row[0], temperature, c.removed_particles, c.orphan_particles, c.removed_mass_fraction, c.broken_bonds,
+                c.springs_damaged, c.springs_broken, c.springs_total);
           logged = c;
         }
       };
@@ -470,7 +484,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     Progress progress(steps, s.progress);
     for (std::int64_t step = 1; step <= steps; ++step) {
       const bool series_due = step % s.series_every == 0 || step == steps;
-      const bool frame_due = ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps) && frames.last_step() != step;
+      const bool frame_due =
+          ((s.vtu_every > 0 && step % s.vtu_every == 0) || step == steps) && frames.last_step() != step;
       // Between two unobserved steps the integrator may run the next first kick early (same bits).
       timed(step_seconds, [&] { integrator.step(series_due || frame_due); });
       if (series_due) timed(series_seconds, [&] { observe_dynamics(step); });
@@ -522,10 +537,11 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
                          {"removal_energy", ledger.removal_energy},
                          {"balance_error", balance},
                          {"balance_error_relative", balance / scale}};
-    log::info("energy: thermal work {:.6g} J = elastic {:.6g} + kinetic {:.6g} + damping {:.6g} + interface {:.6g} + "
-              "breakage {:.6g} + removal {:.6g} J; balance error {:.3g} J ({:.3g} relative)",
-              ledger.thermal_work, elastic, kinetic, ledger.damping_dissipation, ledger.interface_dissipation,
-              ledger.breakage_energy, ledger.removal_energy, balance, balance / scale);
+    log::info(
+        "energy: thermal work {:.6g} J = elastic {:.6g} + kinetic {:.6g} + damping {:.6g} + interface {:.6g} + "
+        "breakage {:.6g} + removal {:.6g} J; balance error {:.3g} J ({:.3g} relative)",
+        ledger.thermal_work, elastic, kinetic, ledger.damping_dissipation, ledger.interface_dissipation,
+        ledger.breakage_energy, ledger.removal_energy, balance, balance / scale);
   }
   if (with_damage) {
     const DamageCounts c = damage->counts();
@@ -543,28 +559,29 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     nlohmann::json files = {"damage/removals.csv", "damage/crack_analysis.json"};
     if (!model.springs.empty()) {
       write_interface_springs_csv(out / "damage" / "interface_springs.csv", model, damage->spring_break_temperatures(),
-                                  temperature, axis);
+                                  axis);
       files.push_back("damage/interface_springs.csv");
     }
     const double first = cracks.first_removal_interface_distance;
-    nlohmann::json d = {{"removed_particles", c.removed_particles},
-                        {"orphan_particles", c.orphan_particles},
-                        {"removed_mass_fraction", c.removed_mass_fraction},
-                        {"first_removal_interface_distance", std::isnan(first) ? nlohmann::json(nullptr) : nlohmann::json(first)},
-                        {"radial_branches", cracks.branches.size()},
-                        {"broken_bonds", c.broken_bonds},
-                        {"interface_springs_total", c.springs_total},
-                        {"interface_springs_damaged", c.springs_damaged},
-                        {"interface_springs_broken", c.springs_broken},
-                        {"full_debond_delta_T", optional_json(damage->full_debond_temperature())},
-                        {"full_debond_step", optional_json(damage->full_debond_step())},
-                        {"separation_delta_T", optional_json(damage->separation_temperature())},
-                        {"separation_step", optional_json(damage->separation_step())},
-                        {"first_removal_delta_T", optional_json(damage->first_removal_temperature())},
-                        {"first_matrix_failure_delta_T", optional_json(damage->first_matrix_failure_temperature())},
-                        {"first_spring_damage_delta_T", optional_json(damage->first_spring_damage_temperature())},
-                        {"crack_analysis", crack_json},
-                        {"files", files}};
+    nlohmann::json d = {
+        {"removed_particles", c.removed_particles},
+        {"orphan_particles", c.orphan_particles},
+        {"removed_mass_fraction", c.removed_mass_fraction},
+        {"first_removal_interface_distance", std::isnan(first) ? nlohmann::json(nullptr) : nlohmann::json(first)},
+        {"radial_branches", cracks.branches.size()},
+        {"broken_bonds", c.broken_bonds},
+        {"interface_springs_total", c.springs_total},
+        {"interface_springs_damaged", c.springs_damaged},
+        {"interface_springs_broken", c.springs_broken},
+        {"full_debond_delta_T", optional_json(damage->full_debond_temperature())},
+        {"full_debond_step", optional_json(damage->full_debond_step())},
+        {"separation_delta_T", optional_json(damage->separation_temperature())},
+        {"separation_step", optional_json(damage->separation_step())},
+        {"first_removal_delta_T", optional_json(damage->first_removal_temperature())},
+        {"first_matrix_failure_delta_T", optional_json(damage->first_matrix_failure_temperature())},
+        {"first_spring_damage_delta_T", optional_json(damage->first_spring_damage_temperature())},
+        {"crack_analysis", crack_json},
+        {"files", files}};
     if (!interface_json.is_null()) d["interface"] = interface_json;
     if (!model.springs.empty())
       for (std::size_t f = 0; f < DamageProcess::debond_fractions.size(); ++f)
@@ -574,17 +591,18 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   }
   summary["stress_volume"] = s.stress_volume == StressVolume::sample ? "sample" : "layered";
   const LayeredPackingFraction zones = layered_packing_fraction(model);
-  summary["packing_fraction_layers"] = {
-      {"surface", zones.surface}, {"bulk", zones.bulk}, {"depth", zones.depth}};
+  summary["packing_fraction_layers"] = {{"surface", zones.surface}, {"bulk", zones.bulk}, {"depth", zones.depth}};
   if (!s.probes.empty()) {
     const ParticleStress stress = zhou_particle_stress(model, s.stress_volume);
     const double diameter = 2.0 * model.particles.mean_radius();
     for (const ProbeSettings& probe : s.probes) {
-      nlohmann::json j = probe_json(probe_stress(model.particles, stress, probe.position, probe.radius_diameters * diameter));
+      nlohmann::json j =
+          probe_json(probe_stress(model.particles, stress, probe.position, probe.radius_diameters * diameter));
       j["position"] = {probe.position.x(), probe.position.y(), probe.position.z()};
       j["radius_diameters"] = probe.radius_diameters;
       for (double r : {2.0, 3.0, 5.0})
-        j["at_radius"][fmt::format("{:g}", r)] = probe_json(probe_stress(model.particles, stress, probe.position, r * diameter));
+        j["at_radius"][fmt::format("{:g}", r)] =
+            probe_json(probe_stress(model.particles, stress, probe.position, r * diameter));
       summary["probes"][probe.name] = j;
     }
   }
@@ -612,8 +630,8 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
     summary["static"] = loading;
     summary["increments"] = steps;
   } else {
-    for (const char* key : {"dt", "dt_critical_estimate", "dt_characteristic", "dt_estimate_iterations", "planned_steps",
-                            "truncated"})
+    for (const char* key :
+         {"dt", "dt_critical_estimate", "dt_characteristic", "dt_estimate_iterations", "planned_steps", "truncated"})
       summary[key] = loading[key];
     summary["steps"] = steps;
   }
@@ -624,17 +642,17 @@ RunOutput run_simulation(const RunSettings& s, const std::string& out_dir, const
   // The model's arrays as the run left them: the buffers that only some evaluations fill (the
   // energies, the bond observations of a damage run) exist by now, unlike at the set-up's line.
   const MemoryFootprint used = memory_footprint(model);
-  summary["memory"] = {{"model_bytes", used.total()},
-                       {"particles_bytes", used.particles},
-                       {"bonds_bytes", used.bonds},
-                       {"incidence_bytes", used.incidence},
-                       {"springs_bytes", used.springs},
-                       {"model_bytes_per_particle", static_cast<double>(used.total()) /
-                                                        static_cast<double>(model.particles.size())},
-                       {"model_bytes_per_bond", static_cast<double>(used.total()) /
-                                                    static_cast<double>(std::max<std::size_t>(stats.bonds, 1))},
-                       {"rss_before_loop_bytes", rss_before_loop},
-                       {"peak_rss_bytes", peak_rss_bytes()}};
+  summary["memory"] = {
+      {"model_bytes", used.total()},
+      {"particles_bytes", used.particles},
+      {"bonds_bytes", used.bonds},
+      {"incidence_bytes", used.incidence},
+      {"springs_bytes", used.springs},
+      {"model_bytes_per_particle", static_cast<double>(used.total()) / static_cast<double>(model.particles.size())},
+      {"model_bytes_per_bond",
+       static_cast<double>(used.total()) / static_cast<double>(std::max<std::size_t>(stats.bonds, 1))},
+      {"rss_before_loop_bytes", rss_before_loop},
+      {"peak_rss_bytes", peak_rss_bytes()}};
   if (s.solver == SolverKind::explicit_dynamics) {
     // Time in the loop's parts (the loop's other seconds: the time-step estimate, set-up of the
     // integrator, the first frame).

@@ -18,8 +18,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void evaluate_loads(Model& m, double temperature_change) {
-  compute_bond_loads(m.particles, m.bonds, {temperature_change, false});
+void evaluate_loads(Model& m) {
+  compute_bond_loads(m.particles, m.bonds, {});
   gather_bond_loads(m.bonds, m.incidence, m.particles);
 }
 
@@ -90,8 +90,7 @@ void move_particles(Particles& p, double scale, const Vector& delta) {
       const auto kk = static_cast<std::size_t>(k);
       p.position[kk] += delta.segment<3>(6 * k);
       const Vec3 theta = delta.segment<3>(6 * k + 3) / scale;
-      if (theta.squaredNorm() > 0)
-        p.orientation[kk] = turned(p.orientation[kk], theta);
+      if (theta.squaredNorm() > 0) p.orientation[kk] = turned(p.orientation[kk], theta);
     }
   });
 }
@@ -190,8 +189,7 @@ LinearSolve conjugate_gradients(const BlockSparseMatrix& a, const Preconditioner
 
 }  // namespace
 
-StaticResult solve_static(Model& model, const Constraints& constraints, double temperature_change, double time,
-                          const StaticOptions& o) {
+StaticResult solve_static(Model& model, const Constraints& constraints, double time, const StaticOptions& o) {
   const auto t_setup = std::chrono::steady_clock::now();
   Particles& p = model.particles;
   const std::size_t n = p.size();
@@ -215,7 +213,7 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   // entry state with the prescribed increment as Dirichlet data, so it gives the linear answer
   // (the enforced state's residual would carry the non-linearity of the boundary bonds' large
   // local strain into the first step).
-  evaluate_loads(model, temperature_change);
+  evaluate_loads(model);
   Vector rhs;
   load_vector(p, free, scale, rhs);
   const std::vector<Vec3> entry_position = p.position;
@@ -228,7 +226,7 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
     lift.segment<3>(6 * static_cast<Eigen::Index>(k)) = d;
     lifted = true;
   }
-  if (lifted) evaluate_loads(model, temperature_change);
+  if (lifted) evaluate_loads(model);
   const double start_force = mean_bond_force(model.bonds);
   double force_scale = 0;
   auto measure = [&]() {
@@ -300,7 +298,7 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
                                                o.max_linear_iterations);
     modes.remove_mean_motion(delta);
     move_particles(p, scale, delta);
-    evaluate_loads(model, temperature_change);
+    evaluate_loads(model);
     current = measure();
     result.newton_iterations = it;
     result.linear_iterations += ls.iterations;

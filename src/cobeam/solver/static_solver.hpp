@@ -57,14 +57,13 @@ struct StaticResult {
   MultigridStats multigrid;
 };
 
-/// Moves `model` to equilibrium at uniform temperature change `temperature_change` (K) with the
-/// constraints' prescribed displacements evaluated at `time`. On return the particles hold the
+/// Moves `model` to equilibrium at its particles' temperature field (Particles::temperature) with
+/// the constraints' prescribed displacements evaluated at `time`. On return the particles hold the
 /// equilibrium positions and orientations with zero velocities, and force/torque hold the bond
 /// loads there (as after compute_bond_loads + gather_bond_loads, blocked components included), so
 /// Constraints::record_reactions, measure_faces and zhou_particle_stress can be called as after
 /// an explicit run. Starts from the model's current state (normally the stress-free reference).
 /// Without constraints the increment's mean translation and mean rotation are zero.
-StaticResult solve_static(Model& model, const Constraints& constraints, double temperature_change, double time,
-                          const StaticOptions& options = {});
+StaticResult solve_static(Model& model, const Constraints& constraints, double time, const StaticOptions& options = {});
 
 }  // namespace cobeam

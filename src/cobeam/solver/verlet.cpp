@@ -1,18 +1,25 @@
-#include "cobeam/core/parallel.hpp"
 #include "cobeam/solver/verlet.hpp"
+#include "cobeam/core/parallel.hpp"
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/physics/spring_kernel.hpp"
 #include "cobeam/physics/thermal_work.hpp"
+#include "cobeam/thermal/uniform_history.hpp"
 
 namespace cobeam {
 
 VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Damping damping,
-                                   PiecewiseLinear temperature_change, double dt)
-    : model_(model), constraints_(constraints), damping_(damping), temperature_(std::move(temperature_change)), dt_(dt) {
+                                   std::shared_ptr<TemperatureSource> temperature, double dt)
+    : model_(model), constraints_(constraints), damping_(damping), temperature_(std::move(temperature)), dt_(dt) {
   COBEAM_VERIFY(dt > 0, "dt " << dt);
+  COBEAM_VERIFY(temperature_ != nullptr, "no temperature source");
 }
+
+VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Damping damping,
+                                   PiecewiseLinear temperature_change, double dt)
+    : VerletIntegrator(model, constraints, damping, std::make_shared<UniformHistory>(std::move(temperature_change)),
+                       dt) {}
 
 void VerletIntegrator::evaluate_bonds(const BondKernelOptions& options) {
   compute_bond_loads(model_.particles, model_.bonds, options);
@@ -23,19 +30,19 @@ void VerletIntegrator::evaluate_bonds(const BondKernelOptions& options) {
 }
 
 void VerletIntegrator::evaluate_loads(bool with_energy) {
-  const double temperature = temperature_.value(time_);
-  const bool thermal = track_energy_ && temperature != last_temperature_;
-  BondKernelOptions options{temperature, with_energy};
+  temperature_->apply(time_, model_.particles);
+  const bool thermal = track_energy_ && !(model_.particles.temperature == last_temperature_);
+  BondKernelOptions options{with_energy};
   if (thermal || observe_virials_) {
     options.observe = true;
-    options.temperature_step = temperature - last_temperature_;
+    options.previous_temperature = &last_temperature_;
     options.dt = dt_;
   }
   evaluate_bonds(options);
   // The bonds' shares from the kernels' pass: the same sum as thermal_work() (its test), without a
   // second pass over the bonds and their particles.
   if (thermal) ledger_.thermal_work += observed_thermal_work(model_.bonds);
-  last_temperature_ = temperature;
+  last_temperature_ = model_.particles.temperature;
 }
 
 namespace {
@@ -93,7 +100,8 @@ void VerletIntegrator::finish_loads(bool accumulate) {
   };
   const auto n = static_cast<std::ptrdiff_t>(p.size());
   if (book) {
-    ledger_.damping_dissipation += deterministic_sum(n, [&](std::ptrdiff_t k) { return finish(static_cast<std::size_t>(k)); });
+    ledger_.damping_dissipation +=
+        deterministic_sum(n, [&](std::ptrdiff_t k) { return finish(static_cast<std::size_t>(k)); });
   } else {
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::ptrdiff_t k = 0; k < n; ++k) finish(static_cast<std::size_t>(k));
@@ -105,7 +113,8 @@ void VerletIntegrator::finish_loads(bool accumulate) {
 void VerletIntegrator::initialise() {
   constraints_.enforce_positions(model_.particles, time_);
   constraints_.enforce_velocities(model_.particles, time_);
-  last_temperature_ = temperature_.value(time_);
+  temperature_->apply(time_, model_.particles);
+  last_temperature_ = model_.particles.temperature;
   evaluate_loads(false);
   gather_bond_loads(model_.bonds, model_.incidence, model_.particles, observe_virials_);
   finish_loads<0>(false);
@@ -137,7 +146,7 @@ void VerletIntegrator::step(bool observed_after) {
   // The hook sees the loads before the damping and the kick use them: after a change the bond
   // pass and the gather are repeated, so the damping sees the loads the kick uses.
   if (after_loads_ && after_loads_(steps_)) {
-    evaluate_bonds({temperature_.value(time_), false});
+    evaluate_bonds({});
     gather_bond_loads(model_.bonds, model_.incidence, p);
   }
   if (observed_after)
@@ -148,7 +157,7 @@ void VerletIntegrator::step(bool observed_after) {
 
 double VerletIntegrator::elastic_energy() {
   // At the state of the last evaluation the springs change nothing; the books are kept anyway.
-  evaluate_bonds({temperature_.value(time_), true});
+  evaluate_bonds({true});
   return total_bond_energy(model_.bonds);
 }
 

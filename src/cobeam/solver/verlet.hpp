@@ -9,6 +9,7 @@
 // next step's first kick then joins the last pass.
 #include <cstdint>
 #include <functional>
+#include <memory>
 
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/model/model.hpp"
@@ -16,11 +17,16 @@
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
 #include "cobeam/solver/energy_ledger.hpp"
+#include "cobeam/thermal/temperature_source.hpp"
 
 namespace cobeam {
 
 class VerletIntegrator {
  public:
+  /// `temperature` sets the particles' field before every force evaluation.
+  VerletIntegrator(Model& model, Constraints& constraints, Damping damping,
+                   std::shared_ptr<TemperatureSource> temperature, double dt);
+  /// The same with a uniform history dT(t) (thermal/uniform_history.hpp).
   VerletIntegrator(Model& model, Constraints& constraints, Damping damping, PiecewiseLinear temperature_change,
                    double dt);
 
@@ -55,7 +61,8 @@ class VerletIntegrator {
   double time() const { return time_; }
   double dt() const { return dt_; }
   std::int64_t steps_done() const { return steps_; }
-  double temperature_change() const { return temperature_.value(time_); }
+  /// The particles' mean dT at the last force evaluation (a uniform field: its value).
+  double temperature_change() const { return model_.particles.temperature.mean(); }
 
  private:
   // The beam and spring passes into the per-bond buffers; spring dissipation and breakage to the ledger.
@@ -72,7 +79,7 @@ class VerletIntegrator {
   Model& model_;
   Constraints& constraints_;
   Damping damping_;
-  PiecewiseLinear temperature_;
+  std::shared_ptr<TemperatureSource> temperature_;
   double dt_;
   double time_ = 0;
   std::int64_t steps_ = 0;
@@ -80,8 +87,8 @@ class VerletIntegrator {
   bool track_energy_ = false;
   bool observe_virials_ = false;
   EnergyLedger ledger_;
-  double last_temperature_ = 0;  // dT of the last force evaluation
-  bool kicked_ahead_ = false;    // the next step's first half kick is done (step(false))
+  TemperatureField last_temperature_;  // the field of the last force evaluation
+  bool kicked_ahead_ = false;          // the next step's first half kick is done (step(false))
 };
 
 }  // namespace cobeam
