@@ -14,10 +14,11 @@
 #include <omp.h>
 #endif
 
+#include "cobeam/core/atomic_file.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
-#include "cobeam/io/atomic_file.hpp"
 #include "cobeam/io/case_reader.hpp"
+#include "cobeam/io/summary_json.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_binary.hpp"
 #include "cobeam/packing/packing_source.hpp"
@@ -47,40 +48,43 @@ void apply_common_options(const RunArgs& a) {
   if (a.quiet) cobeam::log::set_level(cobeam::log::Level::warn);
 }
 
-// One run of the case with these overrides into out_dir, as `run` does it; returns the summary.
-nlohmann::json simulate_case(const RunArgs& a, const std::vector<std::string>& overrides, const std::string& out_dir) {
+// One run of the case with these overrides into out_dir, as `run` does it.
+cobeam::RunResults simulate_case(const RunArgs& a, const std::vector<std::string>& overrides,
+                                 const std::string& out_dir) {
   cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, overrides);
   rc.settings.max_steps = a.max_steps;
   nlohmann::json calibration;
   if (rc.settings.auto_calibration.enabled())
     rc.settings.materials = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
-  return cobeam::run_simulation(rc.settings, out_dir, rc.config.resolved(), calibration).summary;
+  return cobeam::run_simulation(rc.settings, {out_dir, rc.config.resolved(), calibration});
+}
+
+// The run's results on stdout: size and time, the CTEs, the composite's ratios and the probes.
+void print_results(const cobeam::RunResults& r, const std::string& out) {
+  const bool composite = r.materials.size() > 1;
+  const std::string& matrix = r.materials.front().name;
+  const std::string loading = r.static_run ? fmt::format("{} static increment{}", r.steps, r.steps == 1 ? "" : "s")
+                                           : fmt::format("{} steps of {:.4g} s", r.steps, r.explicit_run->dt);
+  fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} in {:.2f} s\n", COBEAM_VERSION,
+             r.model.particles, r.model.bonds, r.model.coordination, loading, r.wall_seconds);
+  fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g}{})\n", r.cte.x(), r.cte.y(),
+             r.cte.z(), r.matrix_cte, composite ? " of the matrix, " + matrix : std::string());
+  if (r.fibre)
+    fmt::print("composite CTE / matrix CTE: axial {:.4f}, transverse {:.4f}\n", r.fibre->axial_relative,
+               r.fibre->transverse_relative);
+  for (const cobeam::ProbeResult& p : r.probes) {
+    const cobeam::ProbeValue& v = p.value;
+    fmt::print(
+        "probe {}: tr(sigma) = {:.4g} MPa, tr(sigma)/3 = {:.4g} MPa ({} particles within {:.3g} m, std of tr {:.3g} "
+        "MPa)\n",
+        p.name, v.first_invariant * 1e-6, v.mean * 1e-6, v.particles, v.radius, v.first_invariant_std * 1e-6);
+  }
+  fmt::print("results in {}/ (summary.json, series.csv, particles.pvd)\n", out);
 }
 
 int run_command(const RunArgs& a) {
   apply_common_options(a);
-  const nlohmann::json s = simulate_case(a, a.overrides, a.out);
-  const std::string matrix = s["case"]["phases"]["default"].get<std::string>();
-  const bool composite = s["materials"].size() > 1;
-  const std::string loading =
-      s["solver"] == "static"
-          ? fmt::format("{} static increment{}", s["increments"].get<long long>(), s["increments"] == 1 ? "" : "s")
-          : fmt::format("{} steps of {:.4g} s", s["steps"].get<long long>(), s["dt"].get<double>());
-  fmt::print("cobeam {}: {} particles, {} bonds, coordination {:.3f}, {} in {:.2f} s\n", s["version"].get<std::string>(),
-             s["counts"]["particles"].get<std::size_t>(), s["counts"]["bonds"].get<std::size_t>(),
-             s["coordination"].get<double>(), loading, s["wall_seconds"].get<double>());
-  fmt::print("macro CTE (1/K): x = {:.6g}, y = {:.6g}, z = {:.6g}   (bond CTE {:.6g}{})\n", s["cte"]["x"].get<double>(),
-             s["cte"]["y"].get<double>(), s["cte"]["z"].get<double>(), s["materials"][matrix]["cte"].get<double>(),
-             composite ? " of the matrix, " + matrix : std::string());
-  if (s.contains("cte_axial"))
-    fmt::print("composite CTE / matrix CTE: axial {:.4f}, transverse {:.4f}\n", s["cte_axial_relative"].get<double>(),
-               s["cte_transverse_relative"].get<double>());
-  if (s.contains("probes"))
-    for (const auto& [name, p] : s["probes"].items())
-      fmt::print("probe {}: tr(sigma) = {:.4g} MPa, tr(sigma)/3 = {:.4g} MPa ({} particles within {:.3g} m, std of tr {:.3g} MPa)\n",
-                 name, p["trace"].get<double>() * 1e-6, p["mean_stress"].get<double>() * 1e-6,
-                 p["particles"].get<std::size_t>(), p["radius"].get<double>(), p["trace_std"].get<double>() * 1e-6);
-  fmt::print("results in {}/ (summary.json, series.csv, particles.pvd)\n", a.out);
+  print_results(simulate_case(a, a.overrides, a.out), a.out);
   return 0;
 }
 
@@ -92,7 +96,7 @@ int sweep_command(const RunArgs& a, const std::string& param, const std::string&
     (void)cobeam::io::read_run_case(a.case_file, overrides);
   };
   hooks.run = [&](const std::vector<std::string>& overrides, const std::filesystem::path& dir) {
-    return simulate_case(a, overrides, dir.string());
+    return cobeam::io::summary_json(simulate_case(a, overrides, dir.string()));
   };
   const nlohmann::json record = cobeam::run_sweep(settings, hooks);
   auto cell = [](const nlohmann::json& v) { return v.is_number() ? fmt::format("{:.6g}", v.get<double>()) : "-"; };
@@ -116,13 +120,14 @@ int calibrate_command(const RunArgs& a) {
   cobeam::io::CalibrationCase cc = cobeam::io::read_calibration_case(a.case_file, a.overrides);
   const auto j = cobeam::run_calibration(cc.settings, a.out, cc.config.resolved());
   for (const auto& [name, m] : j["materials"].items()) {
-    fmt::print("{}: E_mu = {:.6g} Pa, r_mu = {:.5f} (nu_mu {:g})  ->  E = {:.5g} Pa ({:+.3f} %), nu = {:.4f} ({:+.4f}); "
-               "reachable nu [{:.3f}, {:.3f}], {} tensile evaluations\n",
-               name, m["micro"]["youngs_modulus"].get<double>(), m["micro"]["radius_ratio"].get<double>(),
-               m["micro"]["poisson_ratio"].get<double>(), m["check"]["youngs_modulus"].get<double>(),
-               100 * m["error"]["youngs_modulus_relative"].get<double>(), m["check"]["poisson_ratio"].get<double>(),
-               m["error"]["poisson_ratio"].get<double>(), m["reachable_poisson_ratio"][0].get<double>(),
-               m["reachable_poisson_ratio"][1].get<double>(), m["iterations"].get<int>());
+    fmt::print(
+        "{}: E_mu = {:.6g} Pa, r_mu = {:.5f} (nu_mu {:g})  ->  E = {:.5g} Pa ({:+.3f} %), nu = {:.4f} ({:+.4f}); "
+        "reachable nu [{:.3f}, {:.3f}], {} tensile evaluations\n",
+        name, m["micro"]["youngs_modulus"].get<double>(), m["micro"]["radius_ratio"].get<double>(),
+        m["micro"]["poisson_ratio"].get<double>(), m["check"]["youngs_modulus"].get<double>(),
+        100 * m["error"]["youngs_modulus_relative"].get<double>(), m["check"]["poisson_ratio"].get<double>(),
+        m["error"]["poisson_ratio"].get<double>(), m["reachable_poisson_ratio"][0].get<double>(),
+        m["reachable_poisson_ratio"][1].get<double>(), m["iterations"].get<int>());
   }
   fmt::print("calibration written to {}/calibration.json\n", a.out);
   return 0;
@@ -134,13 +139,14 @@ void print_packing_stats(const cobeam::Packing& packing, double gap_tolerance) {
   const cobeam::PackingStats st = cobeam::packing_stats(packing, gap_tolerance);
   fmt::print("{} particles in [{:g}, {:g}] x [{:g}, {:g}] x [{:g}, {:g}] m\n", st.particles, packing.box.lo.x(),
              packing.box.hi.x(), packing.box.lo.y(), packing.box.hi.y(), packing.box.lo.z(), packing.box.hi.z());
-  fmt::print("packing fraction {:.4f} overall, {:.4f} in the bulk (centres deeper than {:.3g} m)\n", st.packing_fraction,
-             st.bulk_packing_fraction, st.surface_depth);
+  fmt::print("packing fraction {:.4f} overall, {:.4f} in the bulk (centres deeper than {:.3g} m)\n",
+             st.packing_fraction, st.bulk_packing_fraction, st.surface_depth);
   fmt::print("radius mean {:.4g} m, min {:.4g}, max {:.4g}, std/mean {:.3f}\n", st.radius_mean, st.radius_min,
              st.radius_max, st.radius_std / st.radius_mean);
-  fmt::print("at gap tolerance {:.4g} m ({:.4g} mean diameters): coordination {:.3f} (bulk {:.3f}, surface layer {:.3f})\n",
-             gap_tolerance, gap_tolerance / (2 * st.radius_mean), st.coordination, st.bulk_coordination,
-             st.surface_coordination);
+  fmt::print(
+      "at gap tolerance {:.4g} m ({:.4g} mean diameters): coordination {:.3f} (bulk {:.3f}, surface layer {:.3f})\n",
+      gap_tolerance, gap_tolerance / (2 * st.radius_mean), st.coordination, st.bulk_coordination,
+      st.surface_coordination);
   std::string hist;
   for (std::size_t k = 0; k < st.coordination_histogram.size(); ++k)
     if (st.coordination_histogram[k]) hist += fmt::format(" {}:{}", k, st.coordination_histogram[k]);
@@ -183,7 +189,8 @@ int tensile_command(const RunArgs& a) {
   nlohmann::json j;
   j["version"] = COBEAM_VERSION;
   j["packing"] = cobeam::packing_record(packing, s.material, build);
-  j["micro"] = {{"youngs_modulus", s.material.youngs_modulus_micro}, {"radius_ratio", s.material.radius_ratio},
+  j["micro"] = {{"youngs_modulus", s.material.youngs_modulus_micro},
+                {"radius_ratio", s.material.radius_ratio},
                 {"poisson_ratio", s.material.poisson_ratio_micro}};
   j["youngs_modulus"] = m.mean_youngs_modulus();
   j["poisson_ratio"] = m.mean_poisson_ratio();
@@ -195,11 +202,12 @@ int tensile_command(const RunArgs& a) {
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec) throw cobeam::UserError(fmt::format("cannot create output folder '{}': {}", a.out, ec.message()));
-  cobeam::io::write_json_atomically(std::filesystem::path(a.out) / "tensile.json", j);
-  fmt::print("{} particles: E = {:.5g} Pa (x {:.5g}, y {:.5g}, z {:.5g}), nu = {:.4f} (x {:.4f}, y {:.4f}, z {:.4f}) "
-             "in {:.1f} s\n",
-             packing.size(), m.mean_youngs_modulus(), m.youngs_modulus.x(), m.youngs_modulus.y(), m.youngs_modulus.z(),
-             m.mean_poisson_ratio(), m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z(), seconds);
+  cobeam::write_json_atomically(std::filesystem::path(a.out) / "tensile.json", j);
+  fmt::print(
+      "{} particles: E = {:.5g} Pa (x {:.5g}, y {:.5g}, z {:.5g}), nu = {:.4f} (x {:.4f}, y {:.4f}, z {:.4f}) "
+      "in {:.1f} s\n",
+      packing.size(), m.mean_youngs_modulus(), m.youngs_modulus.x(), m.youngs_modulus.y(), m.youngs_modulus.z(),
+      m.mean_poisson_ratio(), m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z(), seconds);
   return 0;
 }
 
@@ -222,7 +230,9 @@ int main(int argc, char** argv) {
   RunArgs run;
   CLI::App* run_cmd = app.add_subcommand("run", "Run a case: cobeam run CASE.toml [--out DIR]");
   add_case_options(run_cmd, run, "Output folder (created)");
-  run_cmd->add_option("--max-steps", run.max_steps, "Stop after N steps (trial or timing runs; summary.json says truncated)")
+  run_cmd
+      ->add_option("--max-steps", run.max_steps,
+                   "Stop after N steps (trial or timing runs; summary.json says truncated)")
       ->check(CLI::PositiveNumber);
 
   RunArgs sweep;
@@ -251,7 +261,10 @@ int main(int argc, char** argv) {
   std::string pack_file;
   CLI::App* pack_cmd = app.add_subcommand("pack", "Make the case's packing and write it as a packing file");
   pack_cmd->add_option("case", pack.case_file, "Case file (TOML)")->required();
-  pack_cmd->add_option("--out", pack_file, "Packing file to write: text, or binary when the name ends in .cbp (docs/packing-format.md)")->required();
+  pack_cmd
+      ->add_option("--out", pack_file,
+                   "Packing file to write: text, or binary when the name ends in .cbp (docs/packing-format.md)")
+      ->required();
   pack_cmd->add_option("--set", pack.overrides, "Override a case key (repeatable)");
   pack_cmd->add_flag("--quiet", pack.quiet, "Only warnings and errors on the terminal");
 
@@ -264,8 +277,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   info_cmd->add_option("--coordination", info_coordination, "Target coordination (sets the gap tolerance)");
 
-  CLI::App* schema_cmd =
-      app.add_subcommand("schema", "Print every case key (type, unit, default, range) as the Markdown of docs/input.md");
+  CLI::App* schema_cmd = app.add_subcommand(
+      "schema", "Print every case key (type, unit, default, range) as the Markdown of docs/input.md");
 
   try {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cobeam/io/case_reader.hpp"
+#include "cobeam/io/summary_json.hpp"
 #include "cobeam/sim/simulation.hpp"
 
 namespace {
@@ -69,7 +70,7 @@ nlohmann::json run(const std::string& name, const std::string& boundary) {
   const fs::path out = fs::temp_directory_path() / ("cobeam_composite_" + name);
   fs::remove_all(out);
   const auto rc = cobeam::io::read_run_case_string(composite_case(boundary), name + ".toml");
-  return cobeam::run_simulation(rc.settings, out.string(), rc.config.resolved(), nullptr).summary;
+  return cobeam::io::summary_json(cobeam::run_simulation(rc.settings, {out, rc.config.resolved(), nullptr}));
 }
 
 TEST(Composite, EqualCtesGiveZeroStressAndMatrixCteInAFreeBody) {

@@ -13,7 +13,7 @@
 #include <fmt/format.h>
 
 #include "cobeam/core/error.hpp"
-#include "cobeam/io/atomic_file.hpp"
+#include "cobeam/core/atomic_file.hpp"
 
 namespace cobeam {
 namespace {
@@ -315,7 +315,7 @@ void write_removals_csv(const std::filesystem::path& path, const std::vector<Rem
     std::filesystem::create_directories(path.parent_path(), ec);
     if (ec) throw UserError(fmt::format("cannot create '{}': {}", path.parent_path().string(), ec.message()));
   }
-  io::write_file_atomically(path, text);
+  write_file_atomically(path, text);
 }
 
 }  // namespace cobeam

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "cobeam/io/atomic_file.hpp"
+#include "cobeam/core/atomic_file.hpp"
 #include "cobeam/physics/bond_geometry.hpp"
 
 namespace cobeam {
@@ -37,7 +37,7 @@ void write_interface_springs_csv(const std::filesystem::path& path, const Model&
         s.state[q].max_opening, s.state[q].damage, int(b.broken[k]),
         std::isnan(break_temperature[q]) ? std::string() : fmt::format("{:.6g}", break_temperature[q]));
   }
-  io::write_file_atomically(path, text);
+  write_file_atomically(path, text);
 }
 
 }  // namespace cobeam

@@ -6,7 +6,7 @@
 
 #include "cobeam/calibrate/inverse.hpp"
 #include "cobeam/io/case_schema.hpp"
-#include "cobeam/sim/run_settings.hpp"
+#include "cobeam/io/run_settings.hpp"
 
 namespace cobeam::io {
 

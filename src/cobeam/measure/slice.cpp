@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "cobeam/io/atomic_file.hpp"
+#include "cobeam/core/atomic_file.hpp"
 
 namespace cobeam {
 
@@ -29,7 +29,7 @@ std::size_t write_slice_csv(const std::filesystem::path& path, const SliceSettin
                         s(1, 2), s(0, 2), s(0, 1));
     ++count;
   }
-  io::write_file_atomically(path, text);
+  write_file_atomically(path, text);
   return count;
 }
 

@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/core/atomic_file.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
-#include "cobeam/io/atomic_file.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_source.hpp"
 
@@ -34,8 +34,7 @@ nlohmann::json measurement_json(const MacroMeasurement& m) {
 nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann::json& resolved_case) {
   const auto start = std::chrono::steady_clock::now();
   const Packing packing = make_packing(s.packing);
-  const ModelBuildOptions build =
-      model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction);
+  const ModelBuildOptions build = model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction);
 
   nlohmann::json j;
   j["version"] = COBEAM_VERSION;
@@ -72,8 +71,7 @@ nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann
 
 nlohmann::json packing_record(const Packing& packing, Material material, const ModelBuildOptions& build) {
   material.youngs_modulus_micro = 1, material.radius_ratio = 0.5;  // statistics only
-  const Model model =
-      build_model(packing, {material}, std::vector<std::uint8_t>(packing.size(), 0), build);
+  const Model model = build_model(packing, {material}, std::vector<std::uint8_t>(packing.size(), 0), build);
   const BondingStats stats = bonding_stats(model);
   log::info("packing: {} particles ({} used), {} bonds, coordination {:.3f}, packing fraction {:.4f}", packing.size(),
             model.particles.size(), stats.bonds, stats.coordination, model.packing_fraction);
@@ -95,7 +93,7 @@ nlohmann::json run_calibration(const io::CalibrationSettings& s, const std::stri
   if (ec) throw UserError(fmt::format("cannot create output folder '{}': {}", out_dir, ec.message()));
   fs::remove(out / "calibration.json");
   const nlohmann::json j = calibration_json(s, resolved_case);
-  io::write_json_atomically(out / "calibration.json", j);
+  write_json_atomically(out / "calibration.json", j);
   return j;
 }
 
@@ -104,8 +102,7 @@ std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlo
   const auto& a = run.auto_calibration;
   COBEAM_VERIFY(a.enabled(), "no auto calibration requested");
   const Packing packing = make_packing(run.packing);
-  const ModelBuildOptions build =
-      model_build_options(packing, run.bonding, run.correct_density_for_packing_fraction);
+  const ModelBuildOptions build = model_build_options(packing, run.bonding, run.correct_density_for_packing_fraction);
   const std::string hash = packing_hash(packing);
   record = {{"file", a.file}, {"packing_hash", hash}};
 
@@ -155,7 +152,7 @@ std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlo
     file = calibration_json(cs, resolved_case);
     const fs::path path(a.file);
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
-    io::write_json_atomically(path, file);
+    write_json_atomically(path, file);
   }
   record["source"] = mismatch.empty() ? "reused" : "computed";
   std::vector<Material> out = run.materials;

@@ -8,9 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cobeam/io/case_reader.hpp"
+#include "cobeam/io/run_settings.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing.hpp"
-#include "cobeam/sim/run_settings.hpp"
 
 namespace cobeam {
 
@@ -26,6 +26,6 @@ nlohmann::json run_calibration(const io::CalibrationSettings& settings, const st
 /// targets and these nu_mu, otherwise calibrated now (and the file written). `record` says which,
 /// for summary.json.
 std::vector<Material> resolve_auto_calibration(const RunSettings& settings, const nlohmann::json& resolved_case,
-                                  nlohmann::json& record);
+                                               nlohmann::json& record);
 
 }  // namespace cobeam

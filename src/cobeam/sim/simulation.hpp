@@ -1,21 +1,23 @@
 #pragma once
-// One explicit thermo-mechanical run, from settings to the run folder: packing -> bonded model ->
-// time step -> constraints -> Verlet loop with observers -> summary.json, series.csv, particles.pvd.
-#include <string>
+// One `cobeam run`, from settings to the run folder, as named stages (each in a file of its own):
+// the model, its regions and constraints, the outputs, the solver with its temperature field,
+// the results, and summary.json.
+#include <filesystem>
 
 #include <nlohmann/json.hpp>
 
-#include "cobeam/sim/run_settings.hpp"
+#include "cobeam/io/run_results.hpp"
+#include "cobeam/io/run_settings.hpp"
 
 namespace cobeam {
 
-struct RunOutput {
-  nlohmann::json summary;  // what summary.json holds
+/// What a run takes besides its settings.
+struct RunContext {
+  std::filesystem::path out_dir;  // created; an earlier run's results in it are removed first
+  nlohmann::json resolved_case;   // the input with every default applied, copied into summary.json
+  nlohmann::json calibration;     // the record of an automatic calibration, or null
 };
 
-/// `resolved_case` is the fully resolved input, copied into summary.json (with `calibration`, the
-/// record of an automatic calibration, when not null). `out_dir` is created.
-RunOutput run_simulation(const RunSettings& settings, const std::string& out_dir, const nlohmann::json& resolved_case,
-                         const nlohmann::json& calibration = nullptr);
+RunResults run_simulation(const RunSettings& settings, const RunContext& context);
 
 }  // namespace cobeam

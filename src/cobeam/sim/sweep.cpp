@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/core/atomic_file.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
-#include "cobeam/io/atomic_file.hpp"
 
 namespace cobeam {
 
@@ -303,7 +303,7 @@ json run_sweep(const SweepSettings& s, const SweepHooks& hooks) {
     run["results"] = numbers;
     record["runs"].push_back(run);
     record["completed"] = k + 1;
-    io::write_json_atomically(s.out_dir / "sweep.json", record);
+    write_json_atomically(s.out_dir / "sweep.json", record);
   }
   log::info("sweep: {} runs of {} in {}", n, s.param, seconds_text(elapsed()));
   return record;

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace cobeam::io {
+namespace cobeam {
 
 /// Throws UserError naming the path when the file cannot be written.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
@@ -15,4 +15,4 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 /// The JSON indented by two spaces, with a final newline.
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& json);
 
-}  // namespace cobeam::io
+}  // namespace cobeam

@@ -1,4 +1,4 @@
-#include "cobeam/io/atomic_file.hpp"
+#include "cobeam/core/atomic_file.hpp"
 
 #include <fstream>
 
@@ -6,7 +6,7 @@
 
 #include "cobeam/core/error.hpp"
 
-namespace cobeam::io {
+namespace cobeam {
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
@@ -25,4 +25,4 @@ void write_json_atomically(const std::filesystem::path& path, const nlohmann::js
   write_file_atomically(path, json.dump(2) + "\n");
 }
 
-}  // namespace cobeam::io
+}  // namespace cobeam

@@ -1,0 +1,77 @@
+#include "cobeam/sim/static_stage.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "cobeam/core/error.hpp"
+#include "cobeam/core/log.hpp"
+#include "cobeam/physics/bond_kernel.hpp"
+#include "cobeam/sim/temperature_stage.hpp"
+#include "cobeam/solver/static_solver.hpp"
+
+namespace cobeam {
+namespace {
+
+// The time at which every load (the temperature field, the prescribed displacements) has reached
+// its final, held value: where a static run evaluates its loads by default.
+double final_load_time(const RunSettings& s, const TemperatureSource& temperature) {
+  double end = temperature.settled_time();
+  for (const FaceSettings& f : s.faces)
+    if (f.kind == FaceKind::prescribed_displacement) end = std::max(end, f.displacement.end_time());
+  return end;
+}
+
+void check_converged(const StaticResult& r, int increment, const StaticOptions& o) {
+  if (r.converged) return;
+  throw UserError(
+      fmt::format("static solver: increment {} did not converge (residual {:.3g} > tolerance {:.3g} "
+                  "after {} Newton iterations); raise static.max_newton_iterations or "
+                  "static.max_linear_iterations, or check the constraints",
+                  increment, std::max(r.residual, r.moment_residual), o.residual_tolerance, r.newton_iterations));
+}
+
+}  // namespace
+
+SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto temperature = make_temperature_source(s);
+  const double end = s.static_solver.load_time.value_or(final_load_time(s, *temperature));
+  const int increments = s.static_solver.increments;
+  log::info("solver: static, {} increment{} up to the loads at t = {:g} s", increments, increments > 1 ? "s" : "", end);
+  SolveOutcome o;
+  o.static_run.emplace().residual_tolerance = s.static_solver.options.residual_tolerance;
+  temperature->apply(0.0, model.particles);
+  o.temperature_change = model.particles.temperature.mean();
+  outputs.frames.write(model, 0, 0.0, o.temperature_change);
+  SeriesPoint point;
+  point.temperature_change = o.temperature_change;
+  o.faces = outputs.series.write(point, model.particles, boundary.layers, boundary.constraints);
+  for (int k = 1; k <= increments; ++k) {
+    o.time = end * k / increments;
+    temperature->apply(o.time, model.particles);
+    o.temperature_change = model.particles.temperature.mean();
+    const StaticResult r = solve_static(model, boundary.constraints, o.time, s.static_solver.options);
+    compute_bond_loads(model.particles, model.bonds, {true});
+    o.elastic = total_bond_energy(model.bonds);
+    gather_bond_loads(model.bonds, model.incidence, model.particles);
+    boundary.constraints.record_reactions(model.particles);
+    point.step = k, point.time = o.time, point.temperature_change = o.temperature_change, point.elastic = o.elastic;
+    o.faces = outputs.series.write(point, model.particles, boundary.layers, boundary.constraints);
+    outputs.frames.write(model, k, o.time, o.temperature_change);
+    log::info(
+        "increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
+        "{:.2f} s set-up, {:.2f} s solve",
+        k, increments, o.temperature_change, r.newton_iterations, r.linear_iterations, r.residual, r.moment_residual,
+        r.setup_seconds, r.solve_seconds);
+    check_converged(r, k, s.static_solver.options);
+    o.static_run->increments.push_back({o.time, o.temperature_change, r});
+  }
+  o.steps = increments;
+  o.cte = macro_cte(o.faces, o.temperature_change);
+  o.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return o;
+}
+
+}  // namespace cobeam
