@@ -40,3 +40,8 @@ if(COBEAM_VALGRIND AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
 else()
   message(STATUS "valgrind not found: the bond kernel's v3 version is tested only on CPUs without AVX-512")
 endif()
+
+# No include in src/cobeam runs upward through the layers (docs/architecture.md).
+add_test(NAME Layering.NoIncludeRunsUpward COMMAND ${COBEAM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_layering.py
+                                                   ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layering.NoIncludeRunsUpward PROPERTIES LABELS unit)

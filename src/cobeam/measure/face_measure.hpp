@@ -7,7 +7,8 @@
 // centre planes rather than between the box walls (they differ by about one diameter).
 #include <array>
 
-#include "cobeam/solver/constraints.hpp"
+#include "cobeam/core/vec.hpp"
+#include "cobeam/geometry/face_layers.hpp"
 
 namespace cobeam {
 

@@ -19,18 +19,9 @@
 #include <cstdint>
 
 #include "cobeam/core/vec.hpp"
+#include "cobeam/model/interface_springs.hpp"
 
 namespace cobeam {
-
-enum class InterfaceShear : std::uint8_t { degraded, mixed, none };
-
-struct SpringParameters {
-  double normal_stiffness;      // K0, N/m
-  double shear_stiffness;       // K_s (undamaged), N/m; 0 with InterfaceShear::none
-  double critical_opening;      // u_c, m
-  double decay_length;          // u_d, m
-  double break_opening;         // u_break, m (15 u_c in the paper)
-};
 
 /// Damage of the normal law at the largest (effective) opening reached.
 inline double spring_damage(const SpringParameters& p, double max_opening) {
@@ -56,12 +47,6 @@ struct SpringGeometry {
   Vec3 axis_i;         // bond axis carried by particle i (unit)
   Vec3 axis_j;         // bond axis carried by particle j (unit)
   double free_length;  // L_free = L0 (1 + alpha dT), m
-};
-
-struct SpringState {
-  double max_opening = 0;  // largest opening reached (normal, or effective in mixed mode), m
-  double damage = 0;       // D in [0, 1)
-  double undamaged_energy = 0;  // 0.5 (K0 <u>^2 + K_s |u_s|^2) at the last update, J
 };
 
 struct SpringResult {

@@ -12,38 +12,30 @@ namespace {
 // Which translation and rotation axes a face blocks (bit a = axis a).
 std::uint8_t translation_bits(const FaceSettings& s, int axis) {
   switch (s.kind) {
-    case FaceKind::free: return 0;
+    case FaceKind::free:
+      return 0;
     case FaceKind::symmetric:
-    case FaceKind::prescribed_displacement: return static_cast<std::uint8_t>(1u << axis);
-    case FaceKind::fixed: return 7;
+    case FaceKind::prescribed_displacement:
+      return static_cast<std::uint8_t>(1u << axis);
+    case FaceKind::fixed:
+      return 7;
   }
   return 0;
 }
 std::uint8_t rotation_bits(const FaceSettings& s, int axis) {
   switch (s.kind) {
     case FaceKind::free:
-    case FaceKind::prescribed_displacement: return 0;
+    case FaceKind::prescribed_displacement:
+      return 0;
     case FaceKind::symmetric:
       return s.block_in_plane_rotations ? static_cast<std::uint8_t>(7u & ~(1u << axis)) : 0;
-    case FaceKind::fixed: return 7;
+    case FaceKind::fixed:
+      return 7;
   }
   return 0;
 }
 
 }  // namespace
-
-FaceLayers find_face_layers(const Particles& p, const Box& box, double thickness) {
-  FaceLayers layers;
-  layers.thickness = thickness;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    for (int f = 0; f < 6; ++f) {
-      const int a = face_axis(f);
-      const double distance = face_is_max(f) ? box.hi[a] - p.initial_position[k][a] : p.initial_position[k][a] - box.lo[a];
-      if (distance <= thickness) layers.members[static_cast<std::size_t>(f)].push_back(static_cast<std::uint32_t>(k));
-    }
-  }
-  return layers;
-}
 
 Constraints::Constraints(const std::array<FaceSettings, 6>& faces, const FaceLayers& layers, std::size_t n)
     : faces_(faces), members_(layers.members), translation_mask_(n, 0), rotation_mask_(n, 0) {
@@ -55,9 +47,10 @@ Constraints::Constraints(const std::array<FaceSettings, 6>& faces, const FaceLay
     std::set_intersection(members_[lo].begin(), members_[lo].end(), members_[hi].begin(), members_[hi].end(),
                           std::back_inserter(shared));
     if (!shared.empty())
-      throw UserError(fmt::format("boundary: faces {} and {} are both constrained and share {} particles; "
-                                  "the layer thickness {:g} m is too large for this sample",
-                                  face_names[lo], face_names[hi], shared.size(), layers.thickness));
+      throw UserError(
+          fmt::format("boundary: faces {} and {} are both constrained and share {} particles; "
+                      "the layer thickness {:g} m is too large for this sample",
+                      face_names[lo], face_names[hi], shared.size(), layers.thickness));
   }
   for (int f = 0; f < 6; ++f) {
     const auto& s = faces_[static_cast<std::size_t>(f)];

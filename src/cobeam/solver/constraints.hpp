@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cobeam/core/piecewise_linear.hpp"
+#include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/particles.hpp"
 
@@ -17,16 +18,9 @@ enum class FaceKind { free, symmetric, fixed, prescribed_displacement };
 
 struct FaceSettings {
   FaceKind kind = FaceKind::free;
-  bool block_in_plane_rotations = true;  // symmetric faces only
+  bool block_in_plane_rotations = true;                           // symmetric faces only
   PiecewiseLinear displacement = PiecewiseLinear::constant(0.0);  // prescribed only: u(t) along +axis, m
 };
-
-/// The particles of each face layer, used both by the constraints and by the face measurements.
-struct FaceLayers {
-  double thickness = 0;  // m
-  std::array<std::vector<std::uint32_t>, 6> members;
-};
-FaceLayers find_face_layers(const Particles& particles, const Box& box, double thickness);
 
 class Constraints {
  public:
@@ -62,9 +56,9 @@ class Constraints {
  private:
   std::array<FaceSettings, 6> faces_;
   std::array<std::vector<std::uint32_t>, 6> members_;
-  std::vector<std::uint32_t> constrained_;  // every particle with at least one blocked DOF
+  std::vector<std::uint32_t> constrained_;                      // every particle with at least one blocked DOF
   std::vector<std::uint8_t> translation_mask_, rotation_mask_;  // bit a = axis a blocked/prescribed
-  std::array<Vec3, 6> reactions_;  // zero until the first record_reactions
+  std::array<Vec3, 6> reactions_;                               // zero until the first record_reactions
 };
 
 }  // namespace cobeam
