@@ -56,13 +56,14 @@ TEST(CaseReader, ValidCaseTranslates) {
   EXPECT_EQ(s.packing.sites_per_edge, 8);
   EXPECT_DOUBLE_EQ(s.materials.front().youngs_modulus_micro, 220e9);
   EXPECT_DOUBLE_EQ(s.materials.front().poisson_ratio_micro, 0.3);  // default
-  EXPECT_FALSE(s.dt.has_value());                         // "auto"
+  EXPECT_FALSE(s.dt.has_value());                                  // "auto"
   EXPECT_DOUBLE_EQ(s.duration, 1e-4);
   EXPECT_DOUBLE_EQ(s.temperature_change.value(2.5e-5), 5.0);
   EXPECT_DOUBLE_EQ(s.temperature_change.value(1.0), 10.0);
-  EXPECT_EQ(s.faces[0].kind, FaceKind::symmetric);
-  EXPECT_TRUE(s.faces[0].block_in_plane_rotations);
-  EXPECT_EQ(s.faces[1].kind, FaceKind::free);
+  // x_min symmetric: x blocked, the in-plane rotations (about y and z) too; x_max free.
+  EXPECT_EQ(s.faces[0]->blocked_translations(0), 1u);
+  EXPECT_EQ(s.faces[0]->blocked_rotations(0), 6u);
+  EXPECT_FALSE(s.faces[1]->constrains(0));
   // Defaults appear in the resolved case written to summary.json.
   EXPECT_EQ(rc.config.resolved()["dynamics"]["damping"]["kind"], "local");
   EXPECT_EQ(rc.config.resolved()["materials"]["silica"]["poisson_ratio_micro"], 0.3);
@@ -110,11 +111,25 @@ TEST(CaseReader, InconsistentCombinationsAreNamed) {
   EXPECT_NE(e.find("no material named 'alumina'"), std::string::npos) << e;
   EXPECT_NE(e.find("case.toml:12"), std::string::npos) << e;
   // Both a gap tolerance and a target coordination.
-  e = error_of(replace(kValid, "sites_per_edge = 8", "sites_per_edge = 8\n[bonding]\ngap_tolerance = 0.05\ncoordination = 6.2"));
+  e = error_of(
+      replace(kValid, "sites_per_edge = 8", "sites_per_edge = 8\n[bonding]\ngap_tolerance = 0.05\ncoordination = 6.2"));
   EXPECT_NE(e.find("give bonding.gap_tolerance or bonding.coordination, not both"), std::string::npos) << e;
   // Local damping coefficient >= 1.
   e = error_of(replace(kValid, "duration = 1e-4", "duration = 1e-4\ndamping.coefficient = 1.5"));
   EXPECT_NE(e.find("dynamics.damping.coefficient"), std::string::npos) << e;
+}
+
+// A component's table knows its implementations: an unknown one is refused with a suggestion, and
+// a key that only another implementation reads is refused (it would be ignored).
+TEST(CaseReader, ComponentChoicesAndTheirKeys) {
+  std::string e = error_of(replace(kValid, "type = \"symmetric\"", "type = \"symetric\""));
+  EXPECT_NE(e.find("boundary.x_min.type"), std::string::npos) << e;
+  EXPECT_NE(e.find("did you mean \"symmetric\""), std::string::npos) << e;
+  e = error_of(replace(kValid, "type = \"symmetric\"", "type = \"fixed\"\nrotations = \"free\""));
+  EXPECT_NE(e.find("boundary.x_min.rotations: read only by face condition 'symmetric', and boundary.x_min.type is "
+                   "'fixed'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(CaseReader, AllProblemsReportedAtOnce) {

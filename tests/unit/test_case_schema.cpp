@@ -1,4 +1,4 @@
-// Unit tests for the schema-driven case-file parser (src/cobeam/io/case_schema.hpp).
+// Unit tests for the schema-driven case-file parser (src/cobeam/core/case_schema.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "cobeam/core/error.hpp"
-#include "cobeam/io/case_schema.hpp"
+#include "cobeam/core/case_schema.hpp"
 
 namespace cfg = cobeam::config;
 

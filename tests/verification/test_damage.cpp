@@ -234,7 +234,7 @@ DamageRun run_damage(int steps, Damping damping, bool check_monotonic, double ra
     settings.interface.area = InterfaceSpringSettings::Area::beam;
     make_interface_springs(m, settings.interface, c.inclusions);
   }
-  Constraints free_body({}, FaceLayers{}, m.particles.size());
+  Constraints free_body(std::array<FaceSettings, 6>{}, FaceLayers{}, m.particles.size());
   VerletIntegrator integrator(m, free_body, damping, PiecewiseLinear({0.0, steps * dt}, {0.0, ramp_to}), dt);
   integrator.track_energy(true);
   DamageProcess damage(m, settings, StressVolume::sample, integrator.ledger());

@@ -254,7 +254,7 @@ TEST(StaticSolver, FreeThermalExpansionIsTheExactHomothety) {
   const Particles& p = m.particles;
   const std::vector<Quat> q0 = p.orientation;
   const FaceLayers layers = find_face_layers(p, m.box, 2 * p.mean_radius());
-  Constraints free_faces({}, layers, p.size());
+  Constraints free_faces(std::array<FaceSettings, 6>{}, layers, p.size());
   const double dT = 10, alpha = m.materials[0].cte;
   const double misfit = m.bonds.axial_stiffness[0] * m.bonds.rest_length[0] * alpha * dT;
   StaticOptions o;
@@ -299,7 +299,7 @@ TEST(StaticSolver, FreeBodyHasNoRigidDriftAndMatchesExplicitDynamics) {
   const double dt = 0.5 * estimate_critical_time_step(explicit_model).critical, ramp = 200 * dt, dT = 10;
   Model static_model = explicit_model;
 
-  Constraints none({}, layers, explicit_model.particles.size());
+  Constraints none(std::array<FaceSettings, 6>{}, layers, explicit_model.particles.size());
   ASSERT_GT(relax_explicitly(explicit_model, none, PiecewiseLinear({0, ramp}, {0, dT}), dt, 1e-9), 0);
   const ParticleStress explicit_stress = zhou_particle_stress(explicit_model);
   StaticOptions o;

@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "cobeam/core/error.hpp"
+#include "cobeam/core/history_keys.hpp"
+#include "cobeam/solver/face_conditions.hpp"
 
 namespace cobeam::io {
 namespace {
@@ -18,7 +20,8 @@ namespace fs = std::filesystem;
 
 // The radius keys both generators read, under their own table: `table` is "packing.ls" or
 // "packing.fb", `label` starts each description, `distribution_note` ends the distribution's.
-void add_size_keys(Schema& s, const std::string& table, const std::string& label, const std::string& distribution_note) {
+void add_size_keys(Schema& s, const std::string& table, const std::string& label,
+                   const std::string& distribution_note) {
   s.add(integer(table + ".particles", "", label + ": number of spheres").default_value(5000).range(2, 100000000));
   s.add(choice(table + ".distribution", {"uniform", "monodisperse", "lognormal"},
                label + ": radius distribution (" + distribution_note + ")")
@@ -64,7 +67,9 @@ Schema make_schema() {
   s.add(real("packing.jitter", "", "Jittered packing: per-axis random shift, as a fraction of the lattice diameter")
             .default_value(0.05)
             .range(0.0, 0.25));
-  s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed").default_value(1).min(0));
+  s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed")
+            .default_value(1)
+            .min(0));
   add_size_keys(s, "packing.ls", "Lubachevsky-Stillinger", "uniform in [1-spread, 1+spread] R");
   s.add(real("packing.ls.growth_rate", "", "Lubachevsky-Stillinger: dR/dt of a unit sphere over the thermal speed")
             .default_value(1e-2)
@@ -111,7 +116,8 @@ Schema make_schema() {
             .optional()
             .range_open_closed(0.0, 2.0));
   s.add(real("materials.*.youngs_modulus", "Pa", "Macroscopic E: the calibration target").optional().positive());
-  s.add(real("materials.*.poisson_ratio", "", "Macroscopic nu: the calibration target").optional().range_open(-1.0, 0.5));
+  s.add(
+      real("materials.*.poisson_ratio", "", "Macroscopic nu: the calibration target").optional().range_open(-1.0, 0.5));
   s.add(choice("materials.*.calibration", {"none", "auto"},
                "none: use the micro parameters given; auto: reuse calibration.file if it matches the packing "
                "and targets, else calibrate first")
@@ -119,9 +125,11 @@ Schema make_schema() {
   s.add(real("materials.*.poisson_ratio_micro", "", "nu_mu: sets the beams' G_mu = E_mu / (2 (1 + nu_mu))")
             .default_value(0.3)
             .range_open(-1.0, 0.5));
-  s.add(real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)")
+  s.add(
+      real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)").required());
+  s.add(string("phases.default",
+               "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)")
             .required());
-  s.add(string("phases.default", "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)").required());
   s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix"},
                "Bonds between two phases: E_mu harmonic mean (series half-beams) or arithmetic mean, with r_mu and "
                "nu_mu averaged; or all three from the matrix (METHOD.md section 3)")
@@ -130,19 +138,27 @@ Schema make_schema() {
                "Bonds between two phases: alpha = (R_i alpha_i + R_j alpha_j)/(R_i + R_j) (series), the arithmetic "
                "mean, or the matrix's")
             .default_value("series"));
-  s.add(table("phases.inclusions", "Inclusions, one [[phases.inclusions]] table each; a particle whose centre is "
-                                   "inside belongs to its material; inclusions must not overlap"));
-  s.add(string("phases.inclusions.[].material", "Material of the inclusion (name of a [materials.NAME] table)").required());
+  s.add(table("phases.inclusions",
+              "Inclusions, one [[phases.inclusions]] table each; a particle whose centre is "
+              "inside belongs to its material; inclusions must not overlap"));
+  s.add(string("phases.inclusions.[].material", "Material of the inclusion (name of a [materials.NAME] table)")
+            .required());
   s.add(string("phases.inclusions.[].name", "Name used in messages and outputs (default: inclusion_INDEX)").optional());
   s.add(choice("phases.inclusions.[].shape", {"cylinder", "sphere", "box"},
                "cylinder: infinite, through centre along axis; sphere: centre and radius; box: box = [lo, hi]")
             .required());
-  s.add(real_array("phases.inclusions.[].centre", "m", "Cylinder: a point on the axis; sphere: the centre").optional().length(3));
-  s.add(real_array("phases.inclusions.[].axis", "", "Cylinder: axis direction (normalised by the reader)").optional().length(3));
+  s.add(real_array("phases.inclusions.[].centre", "m", "Cylinder: a point on the axis; sphere: the centre")
+            .optional()
+            .length(3));
+  s.add(real_array("phases.inclusions.[].axis", "", "Cylinder: axis direction (normalised by the reader)")
+            .optional()
+            .length(3));
   s.add(real("phases.inclusions.[].radius", "m", "Cylinder and sphere: radius").optional().positive());
   s.add(real_array("phases.inclusions.[].box", "m", "Box: xmin ymin zmin xmax ymax zmax").optional().length(6));
   // [probes.NAME]
-  s.add(real_array("probes.*.position", "m", "Probe point: the Zhou stress averaged over a sphere around it").required().length(3));
+  s.add(real_array("probes.*.position", "m", "Probe point: the Zhou stress averaged over a sphere around it")
+            .required()
+            .length(3));
   s.add(real("probes.*.radius", "mean diameters",
              "Averaging radius r_p (summary.json also reports 2 and 5 mean diameters)")
             .default_value(3.0)
@@ -156,7 +172,9 @@ Schema make_schema() {
              "Converged when max unbalanced force (and moment / mean radius) is at most this x the mean bond force")
             .default_value(1e-6)
             .positive());
-  s.add(integer("static.max_newton_iterations", "", "Newton iterations at most per increment").default_value(10).range(1, 1000));
+  s.add(integer("static.max_newton_iterations", "", "Newton iterations at most per increment")
+            .default_value(10)
+            .range(1, 1000));
   s.add(integer("static.max_linear_iterations", "", "Conjugate-gradient iterations at most per linear solve")
             .default_value(5000)
             .range(1, 10000000));
@@ -213,19 +231,8 @@ Schema make_schema() {
                      "Face layer: particles whose centre is within this of a face; \"auto\" = mean diameter")
             .default_value("auto")
             .positive());
-  for (auto face : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"}) {
-    const std::string f = std::string("boundary.") + face;
-    s.add(choice(f + ".type", {"free", "symmetric", "fixed", "displacement"},
-                 "free; symmetric (normal displacement blocked); fixed (all DOFs); displacement (prescribed normal)")
-              .default_value("free"));
-    s.add(choice(f + ".rotations", {"blocked", "free"},
-                 "Symmetric faces: in-plane rotations blocked (mirror symmetry) or free")
-              .default_value("blocked"));
-    s.add(real_table(f + ".displacement", "s, m", "Displacement faces: normal displacement [[t, u], ...] along +axis")
-              .optional()
-              .row_length(2)
-              .min_length(1));
-  }
+  for (auto face : face_names)
+    face_conditions().declare(s, "boundary." + std::string(face), "Condition on the face's layer", "free");
   // [calibration]
   s.add(real("calibration.poisson_tolerance", "", "Stop the r_mu search when |nu - target| is at most this")
             .default_value(0.005)
@@ -236,13 +243,16 @@ Schema make_schema() {
   s.add(choice("calibration.solver", {"static", "explicit"},
                "How each tensile test reaches equilibrium: the static solver, or damped explicit dynamics")
             .default_value("static"));
-  s.add(real("calibration.strain", "", "Imposed strain of the virtual tensile tests").default_value(1e-4).range_open(0.0, 0.01));
+  s.add(real("calibration.strain", "", "Imposed strain of the virtual tensile tests")
+            .default_value(1e-4)
+            .range_open(0.0, 0.01));
   s.add(real("calibration.residual_tolerance", "",
              "Equilibrium: max unbalanced particle force / mean bond force at most this")
             .default_value(1e-5)
             .positive());
   s.add(integer("calibration.max_steps", "steps", "Steps at most per tensile test").default_value(200000).min(100));
-  s.add(string("calibration.file", "calibration.json read (and written) by calibration = \"auto\"; relative to the case file")
+  s.add(string("calibration.file",
+               "calibration.json read (and written) by calibration = \"auto\"; relative to the case file")
             .default_value("calibration.json"));
   // [output]
   s.add(integer("output.series_every", "steps", "Steps between rows of series.csv").default_value(100).min(1));
@@ -254,10 +264,11 @@ Schema make_schema() {
                 "Explicit runs: keep the energy ledger (thermal work, damping, damage) in series.csv and summary.json; "
                 "always on when damage is active; costs a pass over the bonds per step while the temperature changes")
             .default_value(false));
-  s.add(choice("output.stress_volume", {"layered", "sample"},
-               "Particle volume of the Zhou stress, Omega_i = V_i / phi: layered = phi of the surface layer or of the "
-               "bulk, whichever holds the particle (walls loosen the layer next to them); sample = one phi (paper eq. 9)")
-            .default_value("layered"));
+  s.add(
+      choice("output.stress_volume", {"layered", "sample"},
+             "Particle volume of the Zhou stress, Omega_i = V_i / phi: layered = phi of the surface layer or of the "
+             "bulk, whichever holds the particle (walls loosen the layer next to them); sample = one phi (paper eq. 9)")
+          .default_value("layered"));
   s.add(choice("output.slice.normal", {"none", "x", "y", "z"},
                "Cutting-plane slab written as slices/slice_FRAME.csv with each VTU frame (tools/plot_slice.py)")
             .default_value("none"));
@@ -271,25 +282,11 @@ Schema make_schema() {
 }
 
 // A table of (t, value) rows as a PiecewiseLinear; times must start at >= 0 and increase.
-std::optional<PiecewiseLinear> read_table(const Config& c, const std::string& key, Problems& problems) {
-  const auto rows = c.table(key);
-  std::vector<double> t, v;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (rows[r][0] < 0 || (r > 0 && rows[r][0] <= rows[r - 1][0])) {
-      problems.add(c.where(key), key, fmt::format("times must start at >= 0 and increase strictly (row {})", r + 1));
-      return std::nullopt;
-    }
-    t.push_back(rows[r][0]);
-    v.push_back(rows[r][1]);
-  }
-  return PiecewiseLinear(t, v);
-}
-
 // The [calibration] keys of one virtual tensile test (cobeam tensile, and each test of a calibration).
 TensileOptions read_tensile_options(const Config& c) {
   TensileOptions o;
-  o.solver = c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics
-                                                          : SolverKind::static_equilibrium;
+  o.solver =
+      c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics : SolverKind::static_equilibrium;
   o.strain = c.real("calibration.strain");
   o.residual_tolerance = c.real("calibration.residual_tolerance");
   o.max_steps = c.integer("calibration.max_steps");
@@ -349,7 +346,7 @@ PackingSettings read_packing(const Config& c, Problems& problems) {
       out.file = relative_to_case(c, c.string("packing.file"));
     }
   } else {
-    out.source = source == "lattice"                   ? PackingSource::lattice
+    out.source = source == "lattice"                  ? PackingSource::lattice
                  : source == "lubachevsky_stillinger" ? PackingSource::lubachevsky_stillinger
                  : source == "force_biased"           ? PackingSource::force_biased
                                                       : PackingSource::jittered;
@@ -406,7 +403,8 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
     if (need_micro)
       problems.add(c.where(m + key), m + key,
                    fmt::format("{}{} is required to run (give it, or find it with `cobeam calibrate` from "
-                               "{}youngs_modulus and {}poisson_ratio)", m, key, m, m));
+                               "{}youngs_modulus and {}poisson_ratio)",
+                               m, key, m, m));
   }
   if (c.has(m + "youngs_modulus")) mat.youngs_modulus = c.real(m + "youngs_modulus");
   if (c.has(m + "poisson_ratio")) mat.poisson_ratio = c.real(m + "poisson_ratio");
@@ -423,7 +421,8 @@ Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
   // Each key is needed by some shapes and refused by the others, so that a typo'd shape is caught.
   const auto need = [&](const char* key, bool needed, const char* what) {
     if (needed && !c.has(k + key))
-      problems.add(c.where(k.substr(0, k.size() - 1)), k + key, fmt::format("a {} inclusion needs {}{} ({})", kind, k, key, what));
+      problems.add(c.where(k.substr(0, k.size() - 1)), k + key,
+                   fmt::format("a {} inclusion needs {}{} ({})", kind, k, key, what));
     if (!needed && c.has(k + key))
       problems.add(c.where(k + key), k + key, fmt::format("{}{} is not used by a {} inclusion", k, key, kind));
     return needed && c.has(k + key);
@@ -455,7 +454,9 @@ Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
 // inclusions, the mixing rules and the materials to calibrate.
 void read_phases(const Config& c, RunSettings& s, Problems& problems) {
   const auto names = c.names("materials");
-  const auto exists = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  const auto exists = [&](const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
   std::vector<std::string> phase_names;
   if (!default_material_exists(c, problems)) return;
   phase_names.push_back(c.string("phases.default"));
@@ -523,7 +524,9 @@ RunSettings translate(const Config& c) {
   s.density_scale = c.real("dynamics.density_scale");
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   const std::string& damping = c.string("dynamics.damping.kind");
-  s.damping.kind = damping == "local" ? DampingKind::local : damping == "viscous" ? DampingKind::viscous : DampingKind::none;
+  s.damping.kind = damping == "local"     ? DampingKind::local
+                   : damping == "viscous" ? DampingKind::viscous
+                                          : DampingKind::none;
   s.damping.coefficient = c.real("dynamics.damping.coefficient");
   if (s.damping.kind == DampingKind::local && s.damping.coefficient >= 1)
     problems.add(c.where("dynamics.damping.coefficient"), "dynamics.damping.coefficient",
@@ -534,22 +537,26 @@ RunSettings translate(const Config& c) {
                           int(c.has("temperature.ramp_per_step"));
   const bool ramp = c.has("temperature.ramp_to") || ramp_speeds > 0;
   if (ramp && c.has("temperature.table")) {
-    problems.add(c.where("temperature.table"), "temperature", "give either a ramp (ramp_to with ramp_rate, ramp_time or ramp_per_step) or a table, not both");
+    problems.add(c.where("temperature.table"), "temperature",
+                 "give either a ramp (ramp_to with ramp_rate, ramp_time or ramp_per_step) or a table, not both");
   } else if (c.has("temperature.table")) {
-    if (auto t = read_table(c, "temperature.table", problems)) s.temperature_change = *t;
+    if (auto t = read_history(c, "temperature.table", problems)) s.temperature_change = *t;
   } else if (ramp) {
     if (!c.has("temperature.ramp_to")) {
       problems.add(c.where("temperature"), "temperature.ramp_to", "a ramp needs temperature.ramp_to");
     } else if (ramp_speeds != 1) {
-      problems.add(c.where("temperature"), "temperature", "a ramp needs exactly one of ramp_rate, ramp_time and ramp_per_step");
+      problems.add(c.where("temperature"), "temperature",
+                   "a ramp needs exactly one of ramp_rate, ramp_time and ramp_per_step");
     } else if (c.real("temperature.ramp_to") == 0) {
       problems.add(c.where("temperature.ramp_to"), "temperature.ramp_to", "a ramp to 0 K is no ramp");
     } else if (c.has("temperature.ramp_per_step")) {
       // The time table needs dt, known only when the run starts (dt may be "auto").
-      s.temperature_ramp_per_step = RunSettings::StepRamp{c.real("temperature.ramp_to"), c.real("temperature.ramp_per_step")};
+      s.temperature_ramp_per_step =
+          RunSettings::StepRamp{c.real("temperature.ramp_to"), c.real("temperature.ramp_per_step")};
       if (c.string("solver") == "static")
-        problems.add(c.where("temperature.ramp_per_step"), "temperature.ramp_per_step",
-                     "a ramp per time step needs solver = \"explicit\" (use ramp_rate or ramp_time with the static solver)");
+        problems.add(
+            c.where("temperature.ramp_per_step"), "temperature.ramp_per_step",
+            "a ramp per time step needs solver = \"explicit\" (use ramp_rate or ramp_time with the static solver)");
     } else {
       const double to = c.real("temperature.ramp_to");
       const double time = c.has("temperature.ramp_time") ? c.real("temperature.ramp_time")
@@ -560,24 +567,8 @@ RunSettings translate(const Config& c) {
 
   // Boundary.
   if (!c.is_auto("boundary.layer_thickness")) s.layer_thickness = c.real("boundary.layer_thickness");
-  for (int f = 0; f < 6; ++f) {
-    const std::string key = "boundary." + std::string(face_names[static_cast<std::size_t>(f)]);
-    const std::string& type = c.string(key + ".type");
-    FaceSettings& face = s.faces[static_cast<std::size_t>(f)];
-    face.kind = type == "symmetric" ? FaceKind::symmetric
-                : type == "fixed"   ? FaceKind::fixed
-                : type == "displacement" ? FaceKind::prescribed_displacement
-                                         : FaceKind::free;
-    face.block_in_plane_rotations = c.string(key + ".rotations") == "blocked";
-    const bool has_table = c.has(key + ".displacement");
-    if (face.kind == FaceKind::prescribed_displacement && !has_table)
-      problems.add(c.where(key), key + ".displacement", "a displacement face needs a displacement table [[t, u], ...]");
-    if (face.kind != FaceKind::prescribed_displacement && has_table)
-      problems.add(c.where(key + ".displacement"), key + ".displacement",
-                   fmt::format("a displacement table is only read when type = \"displacement\" (it is \"{}\")", type));
-    if (has_table && face.kind == FaceKind::prescribed_displacement)
-      if (auto t = read_table(c, key + ".displacement", problems)) face.displacement = *t;
-  }
+  for (std::size_t f = 0; f < 6; ++f)
+    s.faces[f] = face_conditions().read(c, "boundary." + std::string(face_names[f]), problems);
 
   for (const std::string& name : c.names("probes")) {
     const std::string k = "probes." + name + ".";
@@ -594,7 +585,8 @@ RunSettings translate(const Config& c) {
   if (!c.is_auto("output.slice.position")) s.slice.position = c.real("output.slice.position");
   if (!c.is_auto("output.slice.thickness")) s.slice.thickness = c.real("output.slice.thickness");
   if (!s.slice.enabled && (!c.is_auto("output.slice.position") || !c.is_auto("output.slice.thickness")))
-    problems.add(c.where("output.slice"), "output.slice.normal", "a slice position or thickness needs output.slice.normal");
+    problems.add(c.where("output.slice"), "output.slice.normal",
+                 "a slice position or thickness needs output.slice.normal");
 
   s.series_every = c.integer("output.series_every");
   s.vtu_every = c.integer("output.vtu_every");
@@ -619,7 +611,8 @@ CalibrationSettings translate_calibration(const Config& c) {
     const std::string m = "materials." + name + ".";
     const bool has_e = c.has(m + "youngs_modulus"), has_nu = c.has(m + "poisson_ratio");
     if (has_e != has_nu) {
-      problems.add(c.where(m + (has_e ? "youngs_modulus" : "poisson_ratio")), m + (has_e ? "poisson_ratio" : "youngs_modulus"),
+      problems.add(c.where(m + (has_e ? "youngs_modulus" : "poisson_ratio")),
+                   m + (has_e ? "poisson_ratio" : "youngs_modulus"),
                    "a calibration target needs both youngs_modulus and poisson_ratio");
       continue;
     }

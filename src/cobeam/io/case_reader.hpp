@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cobeam/calibrate/inverse.hpp"
-#include "cobeam/io/case_schema.hpp"
+#include "cobeam/core/case_schema.hpp"
 #include "cobeam/io/run_settings.hpp"
 
 namespace cobeam::io {

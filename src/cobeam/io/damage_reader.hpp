@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "cobeam/damage/damage_settings.hpp"
-#include "cobeam/io/case_schema.hpp"
+#include "cobeam/core/case_schema.hpp"
 #include "cobeam/model/material.hpp"
 
 namespace cobeam::io {

@@ -18,6 +18,7 @@
 #include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
+#include "cobeam/solver/face_condition.hpp"
 #include "cobeam/solver/static_solver.hpp"
 
 namespace cobeam {
@@ -67,7 +68,7 @@ struct RunSettings {
 
   DamageSettings damage;
 
-  std::array<FaceSettings, 6> faces;
+  std::array<FaceConditionPtr, 6> faces;  // in face_names order (solver/face_conditions.hpp)
   std::optional<double> layer_thickness;  // m; empty: one mean diameter
 
   StressVolume stress_volume = StressVolume::layered;  // Omega_i of the Zhou stress

@@ -18,8 +18,7 @@ namespace {
 // its final, held value: where a static run evaluates its loads by default.
 double final_load_time(const RunSettings& s, const TemperatureSource& temperature) {
   double end = temperature.settled_time();
-  for (const FaceSettings& f : s.faces)
-    if (f.kind == FaceKind::prescribed_displacement) end = std::max(end, f.displacement.end_time());
+  for (const FaceConditionPtr& f : s.faces) end = std::max(end, f->settled_time());
   return end;
 }
 

@@ -11,9 +11,13 @@
 #include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/particles.hpp"
+#include "cobeam/solver/face_condition.hpp"
 
 namespace cobeam {
 
+// The built-in face conditions as plain data, a shorthand for code that builds constraints itself
+// (tests, the tensile test): make_face_condition turns it into the condition. A case file chooses
+// from solver/face_conditions.hpp's table instead.
 enum class FaceKind { free, symmetric, fixed, prescribed_displacement };
 
 struct FaceSettings {
@@ -22,14 +26,17 @@ struct FaceSettings {
   PiecewiseLinear displacement = PiecewiseLinear::constant(0.0);  // prescribed only: u(t) along +axis, m
 };
 
+FaceConditionPtr make_face_condition(const FaceSettings& face);
+
 class Constraints {
  public:
-  /// Throws UserError when two constrained faces of one axis share a particle (sample too thin
-  /// for the layer thickness).
+  /// One condition per face, in face_names order. Throws UserError when two constrained faces of
+  /// one axis share a particle (sample too thin for the layer thickness).
+  Constraints(const std::array<FaceConditionPtr, 6>& faces, const FaceLayers& layers, std::size_t n_particles);
   Constraints(const std::array<FaceSettings, 6>& faces, const FaceLayers& layers, std::size_t n_particles);
 
   bool any() const;
-  const FaceSettings& face(int f) const { return faces_[static_cast<std::size_t>(f)]; }
+  const FaceCondition& face(int f) const { return *faces_[static_cast<std::size_t>(f)]; }
 
   /// Sets constrained velocity components: zero where blocked, u'(t) where prescribed.
   void enforce_velocities(Particles& particles, double time) const;
@@ -54,7 +61,7 @@ class Constraints {
   std::uint8_t rotation_mask(std::size_t k) const { return rotation_mask_[k]; }
 
  private:
-  std::array<FaceSettings, 6> faces_;
+  std::array<FaceConditionPtr, 6> faces_;
   std::array<std::vector<std::uint32_t>, 6> members_;
   std::vector<std::uint32_t> constrained_;                      // every particle with at least one blocked DOF
   std::vector<std::uint8_t> translation_mask_, rotation_mask_;  // bit a = axis a blocked/prescribed

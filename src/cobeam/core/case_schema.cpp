@@ -1,4 +1,4 @@
-#include "cobeam/io/case_schema.hpp"
+#include "cobeam/core/case_schema.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -1,0 +1,22 @@
+#include "cobeam/core/history_keys.hpp"
+
+#include <fmt/format.h>
+
+namespace cobeam {
+
+std::optional<PiecewiseLinear> read_history(const config::Config& c, const std::string& key,
+                                            config::Problems& problems) {
+  const auto rows = c.table(key);
+  std::vector<double> t, v;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (rows[r][0] < 0 || (r > 0 && rows[r][0] <= rows[r - 1][0])) {
+      problems.add(c.where(key), key, fmt::format("times must start at >= 0 and increase strictly (row {})", r + 1));
+      return std::nullopt;
+    }
+    t.push_back(rows[r][0]);
+    v.push_back(rows[r][1]);
+  }
+  return PiecewiseLinear(t, v);
+}
+
+}  // namespace cobeam
