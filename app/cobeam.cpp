@@ -158,12 +158,11 @@ void print_packing_stats(const cobeam::Packing& packing, double gap_tolerance) {
 int pack_command(const RunArgs& a, const std::string& file) {
   apply_common_options(a);
   const cobeam::io::PackingCase pc = cobeam::io::read_packing_case(a.case_file, a.overrides);
-  cobeam::LsResult report;
-  const cobeam::Packing packing = cobeam::make_packing(pc.packing, &report);
-  std::string comment = fmt::format("made by cobeam {} pack from {} (source {})", COBEAM_VERSION, a.case_file,
-                                    pc.config.string("packing.source"));
-  if (pc.packing.source == cobeam::PackingSource::lubachevsky_stillinger)
-    comment += fmt::format("; Lubachevsky-Stillinger seed {}: {}", pc.packing.seed, report.stop_reason);
+  std::string provenance;
+  const cobeam::Packing packing = cobeam::make_packing(pc.packing, &provenance);
+  std::string comment =
+      fmt::format("made by cobeam {} pack from {} (source {})", COBEAM_VERSION, a.case_file, pc.packing.source_name);
+  if (!provenance.empty()) comment += "; " + provenance;
   cobeam::write_packing(file, packing, comment);
   print_packing_stats(packing, cobeam::model_build_options(packing, pc.bonding, true).gap_tolerance);
   fmt::print("written to {}\n", file);

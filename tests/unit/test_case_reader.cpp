@@ -52,8 +52,8 @@ std::string replace(std::string text, const std::string& from, const std::string
 TEST(CaseReader, ValidCaseTranslates) {
   const io::RunCase rc = io::read_run_case_string(kValid, "case.toml");
   const RunSettings& s = rc.settings;
-  EXPECT_EQ(s.packing.source, PackingSource::jittered);
-  EXPECT_EQ(s.packing.sites_per_edge, 8);
+  EXPECT_EQ(s.packing.source_name, "jittered");
+  EXPECT_EQ(s.packing.common.sites_per_edge, 8);
   EXPECT_DOUBLE_EQ(s.materials.front().youngs_modulus_micro, 220e9);
   EXPECT_DOUBLE_EQ(s.materials.front().poisson_ratio_micro, 0.3);  // default
   EXPECT_FALSE(s.dt.has_value());                                  // "auto"
@@ -146,7 +146,7 @@ TEST(CaseReader, OverridesGoThroughTheSameValidation) {
   const io::RunCase rc = io::read_run_case_string(kValid, "case.toml", {"dynamics.dt=1e-8", "packing.seed=7"});
   ASSERT_TRUE(rc.settings.dt.has_value());
   EXPECT_DOUBLE_EQ(*rc.settings.dt, 1e-8);
-  EXPECT_EQ(rc.settings.packing.seed, 7u);
+  EXPECT_EQ(rc.settings.packing.common.seed, 7u);
   const std::string e = error_of(kValid, {"dynamics.safety_factor=2"});
   EXPECT_NE(e.find("--set"), std::string::npos) << e;
   EXPECT_NE(e.find("dynamics.safety_factor"), std::string::npos) << e;

@@ -13,6 +13,7 @@
 
 #include "cobeam/core/case_schema.hpp"
 #include "cobeam/core/error.hpp"
+#include "cobeam/core/log.hpp"
 
 namespace cobeam {
 
@@ -31,10 +32,16 @@ struct Component {
 template <class Made>
 class ComponentTable {
  public:
+  /// What a case that gives keys of an implementation it did not choose gets: an error, or (where
+  /// one case file commonly serves several implementations through --set, as the packing
+  /// sources) a warning in the log that names the keys.
+  enum class OtherKeys { error, warn };
+
   /// `kind` names the kind in messages ("face condition"); `choice_key` is the key (relative to a
   /// table) that chooses the implementation ("type", "source").
-  ComponentTable(std::string kind, std::string choice_key, std::vector<Component<Made>> items)
-      : kind_(std::move(kind)), choice_key_(std::move(choice_key)), items_(std::move(items)) {
+  ComponentTable(std::string kind, std::string choice_key, std::vector<Component<Made>> items,
+                 OtherKeys other_keys = OtherKeys::error)
+      : kind_(std::move(kind)), choice_key_(std::move(choice_key)), items_(std::move(items)), other_keys_(other_keys) {
     for (std::size_t a = 0; a < items_.size(); ++a)
       for (std::size_t b = 0; b < a; ++b)
         COBEAM_VERIFY(items_[a].name != items_[b].name, kind_ << " '" << items_[a].name << "' registered twice");
@@ -75,9 +82,13 @@ class ComponentTable {
     for (std::size_t k = 0; k < keys_.size(); ++k)
       for (const std::string& key : k == index ? std::vector<std::string>{} : keys_[k]) {
         const std::string path = table + "." + key;
-        if (c.has(path) && c.where(path).file != "default")
-          problems.add(c.where(path), path,
-                       "read only by " + kind_ + " '" + items_[k].name + "', and " + choice + " is '" + chosen + "'");
+        if (!c.has(path) || c.where(path).file == "default") continue;
+        const std::string why =
+            "read only by " + kind_ + " '" + items_[k].name + "', and " + choice + " is '" + chosen + "'";
+        if (other_keys_ == OtherKeys::error)
+          problems.add(c.where(path), path, why);
+        else
+          log::warn("{}: {}: {}: not used", c.where(path).to_string(), path, why);
       }
     return items_[index].read(c, table, problems);
   }
@@ -91,6 +102,7 @@ class ComponentTable {
 
   std::string kind_, choice_key_;
   std::vector<Component<Made>> items_;
+  OtherKeys other_keys_;
   // Per implementation, the keys it declared (relative to the table), from declare(). The same
   // for every table the kind is declared under (the six faces).
   mutable std::vector<std::vector<std::string>> keys_;

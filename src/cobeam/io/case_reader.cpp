@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/core/case_values.hpp"
 #include "cobeam/core/error.hpp"
-#include "cobeam/core/history_keys.hpp"
 #include "cobeam/solver/face_conditions.hpp"
 
 namespace cobeam::io {
@@ -18,79 +18,9 @@ namespace {
 using namespace cobeam::config;
 namespace fs = std::filesystem;
 
-// The radius keys both generators read, under their own table: `table` is "packing.ls" or
-// "packing.fb", `label` starts each description, `distribution_note` ends the distribution's.
-void add_size_keys(Schema& s, const std::string& table, const std::string& label,
-                   const std::string& distribution_note) {
-  s.add(integer(table + ".particles", "", label + ": number of spheres").default_value(5000).range(2, 100000000));
-  s.add(choice(table + ".distribution", {"uniform", "monodisperse", "lognormal"},
-               label + ": radius distribution (" + distribution_note + ")")
-            .default_value("uniform"));
-  s.add(real(table + ".spread", "", label + ": uniform half-width, or sigma of ln R for lognormal")
-            .default_value(0.2)
-            .range_closed_open(0.0, 1.0));
-  s.add(real(table + ".target_fraction", "", label + ": stop at this packing fraction")
-            .default_value(0.6)
-            .range_open(0.0, 0.74));
-}
-
-/// The keys of add_size_keys into a generator's settings (LsSettings or FbSettings).
-template <class GeneratorSettings>
-void read_size_keys(const Config& c, const std::string& table, GeneratorSettings& out) {
-  out.particles = static_cast<std::size_t>(c.integer(table + ".particles"));
-  const std::string& dist = c.string(table + ".distribution");
-  out.distribution = dist == "monodisperse" ? RadiusDistribution::monodisperse
-                     : dist == "lognormal"  ? RadiusDistribution::lognormal
-                                            : RadiusDistribution::uniform;
-  out.spread = c.real(table + ".spread");
-  out.target_fraction = c.real(table + ".target_fraction");
-}
-
 Schema make_schema() {
   Schema s;
-  // [packing]
-  s.add(choice("packing.source", {"jittered", "lattice", "file", "lubachevsky_stillinger", "force_biased"},
-               "Where the particles come from: a jittered FCC lattice, a regular lattice, a packing file, "
-               "the Lubachevsky-Stillinger generator (the reference), or the force-biased generator (faster for "
-               "very large N)")
-            .default_value("jittered"));
-  s.add(string("packing.file", "Packing file (text format, docs/packing-format.md); relative to the case file")
-            .optional());
-  s.add(real_array("packing.box", "m", "Generated packings: box xmin ymin zmin xmax ymax zmax")
-            .length(6)
-            .default_value({0.0, 0.0, 0.0, 0.1, 0.1, 0.1}));
-  s.add(integer("packing.sites_per_edge", "", "Generated packings: lattice sites along x (sets the radius)")
-            .default_value(20)
-            .range(2, 400));
-  s.add(choice("packing.lattice", {"fcc", "simple_cubic"}, "Lattice of packing.source = \"lattice\"")
-            .default_value("fcc"));
-  s.add(real("packing.jitter", "", "Jittered packing: per-axis random shift, as a fraction of the lattice diameter")
-            .default_value(0.05)
-            .range(0.0, 0.25));
-  s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed")
-            .default_value(1)
-            .min(0));
-  add_size_keys(s, "packing.ls", "Lubachevsky-Stillinger", "uniform in [1-spread, 1+spread] R");
-  s.add(real("packing.ls.growth_rate", "", "Lubachevsky-Stillinger: dR/dt of a unit sphere over the thermal speed")
-            .default_value(1e-2)
-            .positive());
-  s.add(real("packing.ls.jamming_pressure", "", "Lubachevsky-Stillinger: stop (jammed) above this reduced pressure")
-            .default_value(1e9)
-            .positive());
-  // [packing.fb]: its own table, so that each key names the one generator that reads it.
-  add_size_keys(s, "packing.fb", "Force-biased", "as packing.ls.distribution; the same radii for the same seed");
-  s.add(real("packing.fb.initial_outer_fraction", "",
-             "Force-biased: packing fraction of the outer (pushing) radii at the start; above the target")
-            .default_value(0.8)
-            .range(0.0, 2.0));
-  s.add(real("packing.fb.contraction", "",
-             "Force-biased: tau of the outer-radius schedule (larger: slower and denser; ~6000 for a few "
-             "thousand spheres in a walled box at 0.6)")
-            .default_value(2000.0)
-            .min(1.0));
-  s.add(integer("packing.fb.max_iterations", "", "Force-biased: stop after this many iterations (0: no limit)")
-            .default_value(0)
-            .min(0));
+  declare_packing_keys(s);
   // [bonding]
   s.add(real("bonding.gap_tolerance", "mean diameters",
              "A pair whose gap |x_i - x_j| - R_i - R_j is at most this (times the mean diameter) is bonded")
@@ -306,12 +236,6 @@ CalibrationOptions read_calibration_options(const Config& c, Problems& problems)
   return o;
 }
 
-std::string relative_to_case(const Config& c, const std::string& path) {
-  fs::path file(path);
-  if (file.is_relative() && c.file().find('/') != std::string::npos) file = fs::path(c.file()).parent_path() / file;
-  return file.string();
-}
-
 BondingSettings read_bonding(const Config& c, Problems& problems) {
   BondingSettings b;
   b.gap_tolerance = c.real("bonding.gap_tolerance");
@@ -333,49 +257,6 @@ bool default_material_exists(const Config& c, Problems& problems) {
   problems.add(c.where("phases.default"), "phases.default",
                fmt::format("no material named '{}' (defined: {})", name, fmt::join(names, ", ")));
   return false;
-}
-
-PackingSettings read_packing(const Config& c, Problems& problems) {
-  PackingSettings out;
-  const std::string& source = c.string("packing.source");
-  if (source == "file") {
-    out.source = PackingSource::file;
-    if (!c.has("packing.file")) {
-      problems.add(c.where("packing"), "packing.file", "packing.source = \"file\" needs packing.file");
-    } else {
-      out.file = relative_to_case(c, c.string("packing.file"));
-    }
-  } else {
-    out.source = source == "lattice"                  ? PackingSource::lattice
-                 : source == "lubachevsky_stillinger" ? PackingSource::lubachevsky_stillinger
-                 : source == "force_biased"           ? PackingSource::force_biased
-                                                      : PackingSource::jittered;
-    if (c.has("packing.file"))
-      problems.add(c.where("packing.file"), "packing.file",
-                   fmt::format("packing.file is only read when packing.source = \"file\" (it is \"{}\")", source));
-  }
-  const auto box = c.reals("packing.box");
-  out.box.lo = Vec3(box[0], box[1], box[2]);
-  out.box.hi = Vec3(box[3], box[4], box[5]);
-  if (!(out.box.hi.array() > out.box.lo.array()).all())
-    problems.add(c.where("packing.box"), "packing.box", "each max must exceed its min (xmin ymin zmin xmax ymax zmax)");
-  out.sites_per_edge = static_cast<int>(c.integer("packing.sites_per_edge"));
-  out.simple_cubic = c.string("packing.lattice") == "simple_cubic";
-  out.jitter = c.real("packing.jitter");
-  out.seed = static_cast<std::uint64_t>(c.integer("packing.seed"));
-  read_size_keys(c, "packing.ls", out.ls);
-  out.ls.growth_rate = c.real("packing.ls.growth_rate");
-  out.ls.jamming_pressure = c.real("packing.ls.jamming_pressure");
-  out.ls.periodic = false;  // walled: the boundary conditions need flat faces
-  read_size_keys(c, "packing.fb", out.fb);
-  out.fb.initial_outer_fraction = c.real("packing.fb.initial_outer_fraction");
-  out.fb.contraction = c.real("packing.fb.contraction");
-  out.fb.max_iterations = c.integer("packing.fb.max_iterations");
-  if (source == "force_biased" && !(out.fb.initial_outer_fraction > out.fb.target_fraction))
-    problems.add(c.where("packing.fb.initial_outer_fraction"), "packing.fb.initial_outer_fraction",
-                 fmt::format("must exceed packing.fb.target_fraction ({})", out.fb.target_fraction));
-
-  return out;
 }
 
 // The material named `name`; `need_micro`: the beam parameters must be given (cobeam run), unless
@@ -498,7 +379,7 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
 RunSettings translate(const Config& c) {
   Problems problems(c.file());
   RunSettings s;
-  s.packing = read_packing(c, problems);
+  s.packing = read_packing_settings(c, problems);
   s.bonding = read_bonding(c, problems);
 
   read_phases(c, s, problems);
@@ -574,7 +455,8 @@ RunSettings translate(const Config& c) {
     const std::string k = "probes." + name + ".";
     const auto x = c.reals(k + "position");
     const Vec3 position(x[0], x[1], x[2]);
-    if (!(position.array() >= s.packing.box.lo.array()).all() || !(position.array() <= s.packing.box.hi.array()).all())
+    if (!(position.array() >= s.packing.common.box.lo.array()).all() ||
+        !(position.array() <= s.packing.common.box.hi.array()).all())
       problems.add(c.where(k + "position"), k + "position", "the probe point is outside packing.box");
     s.probes.push_back({name, position, c.real(k + "radius")});
   }
@@ -604,7 +486,7 @@ RunSettings translate(const Config& c) {
 CalibrationSettings translate_calibration(const Config& c) {
   Problems problems(c.file());
   CalibrationSettings s;
-  s.packing = read_packing(c, problems);
+  s.packing = read_packing_settings(c, problems);
   s.bonding = read_bonding(c, problems);
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   for (const std::string& name : c.names("materials")) {
@@ -634,7 +516,7 @@ CalibrationSettings translate_calibration(const Config& c) {
 TensileSettings translate_tensile(const Config& c) {
   Problems problems(c.file());
   TensileSettings s;
-  s.packing = read_packing(c, problems);
+  s.packing = read_packing_settings(c, problems);
   s.bonding = read_bonding(c, problems);
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   if (default_material_exists(c, problems)) s.material = read_material(c, c.string("phases.default"), true, problems);
@@ -648,7 +530,7 @@ TensileSettings translate_tensile(const Config& c) {
 PackingCase read_packing_case(const std::string& path, const std::vector<std::string>& overrides) {
   Config c = parse_case_file(path, run_case_schema(), overrides);
   Problems problems(c.file());
-  PackingSettings s = read_packing(c, problems);
+  PackingSettings s = read_packing_settings(c, problems);
   const BondingSettings bonding = read_bonding(c, problems);
   problems.throw_if_any();
   return {std::move(c), std::move(s), bonding};

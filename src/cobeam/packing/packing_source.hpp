@@ -1,35 +1,49 @@
 #pragma once
-// Where a case's particles come from: a packing file or one of the built-in generators
-// (Lubachevsky-Stillinger, the reference; force-biased, faster for very large N), behind one
-// settings struct.
-#include <cstdint>
+// Where a case's particles come from: a packing file or a generator (a lattice, a jittered
+// lattice, Lubachevsky-Stillinger, the reference; force-biased, faster for very large N). One
+// interface; each implementation, with its case keys, in its own file; the table in
+// packing/packing_sources.cpp. A case chooses one with packing.source.
+#include <memory>
 #include <string>
 
+#include "cobeam/core/case_schema.hpp"
+#include "cobeam/core/component_table.hpp"
 #include "cobeam/model/box.hpp"
-#include "cobeam/packing/force_biased.hpp"
-#include "cobeam/packing/lubachevsky_stillinger.hpp"
 #include "cobeam/packing/packing.hpp"
 
 namespace cobeam {
 
-enum class PackingSource { file, lattice, jittered, lubachevsky_stillinger, force_biased };
+class PackingSource {
+ public:
+  virtual ~PackingSource() = default;
+  /// Makes the packing; `provenance` (if given) receives a line on how it was made, or nothing.
+  virtual Packing make(std::string* provenance) const = 0;
+};
+using PackingSourcePtr = std::shared_ptr<const PackingSource>;
 
-struct PackingSettings {
-  PackingSource source = PackingSource::jittered;
-  std::string file;               // source == file
-  Box box;                        // generated packings
-  int sites_per_edge = 20;        // generated packings: lattice sites along x
-  bool simple_cubic = false;      // lattice: simple cubic instead of FCC
-  double jitter = 0.05;           // jittered: per-axis amplitude in units of the lattice diameter
+/// The keys every generator shares: the box and the seed (and the lattice's sites per edge).
+struct PackingCommon {
+  Box box;
   std::uint64_t seed = 1;
-  LsSettings ls;                  // lubachevsky_stillinger (box and seed copied from above)
-  FbSettings fb;                  // force_biased (box and seed copied from above)
+  int sites_per_edge = 20;
 };
 
-/// Builds the packing. For Lubachevsky-Stillinger, `report` (if given) receives the generator's
-/// result without the packing (stop reason, events, fraction, overlaps). The force-biased generator
-/// logs its stop reason instead.
-Packing make_packing(const PackingSettings& settings, LsResult* report = nullptr);
+struct PackingSettings {
+  std::string source_name;  // packing.source
+  PackingCommon common;
+  PackingSourcePtr source;
+};
+
+const ComponentTable<PackingSourcePtr>& packing_sources();
+
+/// packing.source and the shared keys, then every source's own keys.
+void declare_packing_keys(config::Schema& schema);
+/// The [packing] table of a validated case.
+PackingSettings read_packing_settings(const config::Config& c, config::Problems& problems);
+/// The shared keys alone (each source reads them through this).
+PackingCommon read_packing_common(const config::Config& c, config::Problems& problems);
+
+Packing make_packing(const PackingSettings& settings, std::string* provenance = nullptr);
 
 /// FNV-1a 64-bit hash of the packing's box, centres and radii (their bytes), as 16 hex digits:
 /// identifies the packing a calibration was made on.

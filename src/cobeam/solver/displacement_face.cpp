@@ -1,6 +1,6 @@
 // A face moved along its normal by a prescribed history u(t): the layer's normal coordinate is
 // x0 + u(t) exactly (no accumulated drift) and its normal velocity u'(t); the rest is free.
-#include "cobeam/core/history_keys.hpp"
+#include "cobeam/core/case_values.hpp"
 #include "cobeam/solver/face_conditions.hpp"
 
 namespace cobeam {

@@ -1,4 +1,6 @@
-#include "cobeam/core/history_keys.hpp"
+#include "cobeam/core/case_values.hpp"
+
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -17,6 +19,13 @@ std::optional<PiecewiseLinear> read_history(const config::Config& c, const std::
     v.push_back(rows[r][1]);
   }
   return PiecewiseLinear(t, v);
+}
+
+std::string relative_to_case(const config::Config& c, const std::string& path) {
+  std::filesystem::path file(path);
+  if (file.is_relative() && c.file().find('/') != std::string::npos)
+    file = std::filesystem::path(c.file()).parent_path() / file;
+  return file.string();
 }
 
 }  // namespace cobeam

@@ -1,0 +1,32 @@
+// A regular lattice of touching spheres, FCC or simple cubic (packing/packing.hpp).
+#include "cobeam/packing/packing_source.hpp"
+
+namespace cobeam {
+namespace {
+
+class LatticeSource final : public PackingSource {
+ public:
+  LatticeSource(PackingCommon common, LatticeKind kind) : common_(common), kind_(kind) {}
+  Packing make(std::string*) const override { return make_lattice_packing(common_.box, kind_, common_.sites_per_edge); }
+
+ private:
+  PackingCommon common_;
+  LatticeKind kind_;
+};
+
+}  // namespace
+
+Component<PackingSourcePtr> lattice_source_component() {
+  return {"lattice", "a regular lattice",
+          [](config::Schema& s, const std::string& table) {
+            s.add(config::choice(table + ".lattice", {"fcc", "simple_cubic"}, "Lattice of packing.source = \"lattice\"")
+                      .default_value("fcc"));
+          },
+          [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
+            const LatticeKind kind =
+                c.string(table + ".lattice") == "simple_cubic" ? LatticeKind::simple_cubic : LatticeKind::fcc;
+            return std::make_shared<LatticeSource>(read_packing_common(c, problems), kind);
+          }};
+}
+
+}  // namespace cobeam
