@@ -58,8 +58,14 @@ TEST(CaseReader, ValidCaseTranslates) {
   EXPECT_DOUBLE_EQ(s.materials.front().poisson_ratio_micro, 0.3);  // default
   EXPECT_FALSE(s.dt.has_value());                                  // "auto"
   EXPECT_DOUBLE_EQ(s.duration, 1e-4);
-  EXPECT_DOUBLE_EQ(s.temperature_change.value(2.5e-5), 5.0);
-  EXPECT_DOUBLE_EQ(s.temperature_change.value(1.0), 10.0);
+  // The uniform source's field at two times of the ramp (10 K in 5e-5 s, then held).
+  const auto source = s.temperature({});
+  Particles p;
+  p.resize(3);
+  source->apply(2.5e-5, p);
+  EXPECT_DOUBLE_EQ(p.temperature.uniform_value(), 5.0);
+  source->apply(1.0, p);
+  EXPECT_DOUBLE_EQ(p.temperature.uniform_value(), 10.0);
   // x_min symmetric: x blocked, the in-plane rotations (about y and z) too; x_max free.
   EXPECT_EQ(s.faces[0]->blocked_translations(0), 1u);
   EXPECT_EQ(s.faces[0]->blocked_rotations(0), 6u);

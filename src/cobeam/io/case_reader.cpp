@@ -11,6 +11,7 @@
 #include "cobeam/core/case_values.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/solver/face_conditions.hpp"
+#include "cobeam/thermal/temperature_sources.hpp"
 
 namespace cobeam::io {
 namespace {
@@ -145,17 +146,7 @@ Schema make_schema() {
             .default_value(0.5)
             .non_negative());
   // [temperature]
-  s.add(real("temperature.ramp_to", "K", "Ramp: final temperature change, then held").optional());
-  s.add(real("temperature.ramp_rate", "K/s", "Ramp: rate (give ramp_rate or ramp_time)").optional().positive());
-  s.add(real("temperature.ramp_time", "s", "Ramp: duration (give ramp_rate or ramp_time)").optional().positive());
-  s.add(real("temperature.ramp_per_step", "K/step",
-             "Ramp: change per time step, as the paper's damage runs (1e-4); needs the explicit solver")
-            .optional()
-            .positive());
-  s.add(real_table("temperature.table", "s, K", "Piecewise-linear dT(t): [[t0, dT0], [t1, dT1], ...], held after")
-            .optional()
-            .row_length(2)
-            .min_length(1));
+  temperature_sources().declare(s, "temperature", "How the particles' temperature change is set", "uniform");
   // [boundary]
   s.add(real_or_auto("boundary.layer_thickness", "m",
                      "Face layer: particles whose centre is within this of a face; \"auto\" = mean diameter")
@@ -414,37 +405,7 @@ RunSettings translate(const Config& c) {
                  fmt::format("local damping needs beta in [0, 1), found {}", s.damping.coefficient));
 
   // Temperature.
-  const int ramp_speeds = int(c.has("temperature.ramp_rate")) + int(c.has("temperature.ramp_time")) +
-                          int(c.has("temperature.ramp_per_step"));
-  const bool ramp = c.has("temperature.ramp_to") || ramp_speeds > 0;
-  if (ramp && c.has("temperature.table")) {
-    problems.add(c.where("temperature.table"), "temperature",
-                 "give either a ramp (ramp_to with ramp_rate, ramp_time or ramp_per_step) or a table, not both");
-  } else if (c.has("temperature.table")) {
-    if (auto t = read_history(c, "temperature.table", problems)) s.temperature_change = *t;
-  } else if (ramp) {
-    if (!c.has("temperature.ramp_to")) {
-      problems.add(c.where("temperature"), "temperature.ramp_to", "a ramp needs temperature.ramp_to");
-    } else if (ramp_speeds != 1) {
-      problems.add(c.where("temperature"), "temperature",
-                   "a ramp needs exactly one of ramp_rate, ramp_time and ramp_per_step");
-    } else if (c.real("temperature.ramp_to") == 0) {
-      problems.add(c.where("temperature.ramp_to"), "temperature.ramp_to", "a ramp to 0 K is no ramp");
-    } else if (c.has("temperature.ramp_per_step")) {
-      // The time table needs dt, known only when the run starts (dt may be "auto").
-      s.temperature_ramp_per_step =
-          RunSettings::StepRamp{c.real("temperature.ramp_to"), c.real("temperature.ramp_per_step")};
-      if (c.string("solver") == "static")
-        problems.add(
-            c.where("temperature.ramp_per_step"), "temperature.ramp_per_step",
-            "a ramp per time step needs solver = \"explicit\" (use ramp_rate or ramp_time with the static solver)");
-    } else {
-      const double to = c.real("temperature.ramp_to");
-      const double time = c.has("temperature.ramp_time") ? c.real("temperature.ramp_time")
-                                                         : std::abs(to) / c.real("temperature.ramp_rate");
-      s.temperature_change = PiecewiseLinear({0.0, time}, {0.0, to});
-    }
-  }
+  s.temperature = temperature_sources().read(c, "temperature", problems);
 
   // Boundary.
   if (!c.is_auto("boundary.layer_thickness")) s.layer_thickness = c.real("boundary.layer_thickness");

@@ -10,16 +10,17 @@
 #include "cobeam/calibrate/inverse.hpp"
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/damage/damage_settings.hpp"
+#include "cobeam/measure/probes.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/material.hpp"
 #include "cobeam/packing/bonding.hpp"
-#include "cobeam/measure/probes.hpp"
 #include "cobeam/packing/packing_source.hpp"
 #include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
 #include "cobeam/solver/face_condition.hpp"
 #include "cobeam/solver/static_solver.hpp"
+#include "cobeam/thermal/temperature_sources.hpp"
 
 namespace cobeam {
 
@@ -49,22 +50,17 @@ struct RunSettings {
     std::optional<double> load_time;  // s; empty: when every load table has reached its final value
   } static_solver;
 
-  std::optional<double> dt;       // s; empty: safety_factor x critical estimate
+  std::optional<double> dt;  // s; empty: safety_factor x critical estimate
   double safety_factor = 0.5;
   bool allow_unstable_dt = false;
   int power_iterations = 40;
-  std::int64_t steps = 0;         // exactly one of steps / duration is set by the reader
-  double duration = 0;            // s
+  std::int64_t steps = 0;  // exactly one of steps / duration is set by the reader
+  double duration = 0;     // s
   Damping damping;
 
-  PiecewiseLinear temperature_change = PiecewiseLinear::constant(0.0);  // dT(t), K
-  // A ramp given per time step (temperature.ramp_per_step): turned into temperature_change once
-  // dt is known (to / per_step steps, then held).
-  struct StepRamp {
-    double to = 0;        // K
-    double per_step = 0;  // K per step, > 0
-  };
-  std::optional<StepRamp> temperature_ramp_per_step;
+  // Makes the run's temperature source (thermal/temperature_sources.hpp) once the explicit
+  // solver knows its time step; the default: dT = 0 throughout.
+  TemperatureSourceMaker temperature = uniform_temperature_maker(PiecewiseLinear::constant(0.0));
 
   DamageSettings damage;
 
@@ -75,16 +71,16 @@ struct RunSettings {
   std::vector<ProbeSettings> probes;
   struct SliceRequest {
     bool enabled = false;
-    int axis = 0;                      // plane normal
-    std::optional<double> position;    // m; empty: the box centre
-    std::optional<double> thickness;   // m; empty: one mean diameter
+    int axis = 0;                     // plane normal
+    std::optional<double> position;   // m; empty: the box centre
+    std::optional<double> thickness;  // m; empty: one mean diameter
   } slice;
 
   bool energy_balance = false;      // explicit runs: keep the energy ledger (always on with damage)
   std::int64_t series_every = 100;  // steps between series.csv rows (and the last step)
   std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only
   bool progress = true;
-  std::int64_t max_steps = 0;       // > 0: stop after this many steps (CLI --max-steps; recorded as truncated)
+  std::int64_t max_steps = 0;  // > 0: stop after this many steps (CLI --max-steps; recorded as truncated)
 };
 
 }  // namespace cobeam
