@@ -207,7 +207,8 @@ Schema make_schema() {
 TensileOptions read_tensile_options(const Config& c) {
   TensileOptions o;
   o.solver =
-      c.string("calibration.solver") == "explicit" ? SolverKind::explicit_dynamics : SolverKind::static_equilibrium;
+      choose<SolverKind>(c, "calibration.solver",
+                         {{"static", SolverKind::static_equilibrium}, {"explicit", SolverKind::explicit_dynamics}});
   o.strain = c.real("calibration.strain");
   o.residual_tolerance = c.real("calibration.residual_tolerance");
   o.max_steps = c.integer("calibration.max_steps");
@@ -288,7 +289,8 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
 Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
   Shape shape;
   const std::string& kind = c.string(k + "shape");
-  shape.kind = kind == "cylinder" ? ShapeKind::cylinder : kind == "sphere" ? ShapeKind::sphere : ShapeKind::box;
+  shape.kind = choose<ShapeKind>(
+      c, k + "shape", {{"cylinder", ShapeKind::cylinder}, {"sphere", ShapeKind::sphere}, {"box", ShapeKind::box}});
   const bool round = shape.kind != ShapeKind::box;
   // Each key is needed by some shapes and refused by the others, so that a typo'd shape is caught.
   const auto need = [&](const char* key, bool needed, const char* what) {
@@ -359,12 +361,13 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
     s.auto_calibration.file = relative_to_case(c, c.string("calibration.file"));
     s.auto_calibration.options = read_calibration_options(c, problems);
   }
-  const std::string& stiffness = c.string("phases.mixing.stiffness");
-  s.mixing.stiffness = stiffness == "arithmetic" ? StiffnessMixing::arithmetic
-                       : stiffness == "matrix"   ? StiffnessMixing::matrix
-                                                 : StiffnessMixing::harmonic;
-  const std::string& cte = c.string("phases.mixing.cte");
-  s.mixing.cte = cte == "arithmetic" ? CteMixing::arithmetic : cte == "matrix" ? CteMixing::matrix : CteMixing::series;
+  s.mixing.stiffness = choose<StiffnessMixing>(c, "phases.mixing.stiffness",
+                                               {{"harmonic", StiffnessMixing::harmonic},
+                                                {"arithmetic", StiffnessMixing::arithmetic},
+                                                {"matrix", StiffnessMixing::matrix}});
+  s.mixing.cte = choose<CteMixing>(
+      c, "phases.mixing.cte",
+      {{"series", CteMixing::series}, {"arithmetic", CteMixing::arithmetic}, {"matrix", CteMixing::matrix}});
 }
 
 RunSettings translate(const Config& c) {
@@ -374,13 +377,14 @@ RunSettings translate(const Config& c) {
   s.bonding = read_bonding(c, problems);
 
   read_phases(c, s, problems);
-  s.solver = c.string("solver") == "static" ? SolverKind::static_equilibrium : SolverKind::explicit_dynamics;
+  s.solver = choose<SolverKind>(
+      c, "solver", {{"explicit", SolverKind::explicit_dynamics}, {"static", SolverKind::static_equilibrium}});
   s.static_solver.options.residual_tolerance = c.real("static.residual_tolerance");
   s.static_solver.options.max_newton_iterations = static_cast<int>(c.integer("static.max_newton_iterations"));
   s.static_solver.options.max_linear_iterations = static_cast<int>(c.integer("static.max_linear_iterations"));
-  s.static_solver.options.preconditioner = c.string("static.preconditioner") == "block_jacobi"
-                                               ? StaticPreconditioner::block_jacobi
-                                               : StaticPreconditioner::multigrid;
+  s.static_solver.options.preconditioner = choose<StaticPreconditioner>(
+      c, "static.preconditioner",
+      {{"multigrid", StaticPreconditioner::multigrid}, {"block_jacobi", StaticPreconditioner::block_jacobi}});
   s.static_solver.increments = static_cast<int>(c.integer("static.increments"));
   if (!c.is_auto("static.load_time")) s.static_solver.load_time = c.real("static.load_time");
 
@@ -395,10 +399,9 @@ RunSettings translate(const Config& c) {
   if (c.has("dynamics.duration")) s.duration = c.real("dynamics.duration");
   s.density_scale = c.real("dynamics.density_scale");
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
-  const std::string& damping = c.string("dynamics.damping.kind");
-  s.damping.kind = damping == "local"     ? DampingKind::local
-                   : damping == "viscous" ? DampingKind::viscous
-                                          : DampingKind::none;
+  s.damping.kind = choose<DampingKind>(
+      c, "dynamics.damping.kind",
+      {{"local", DampingKind::local}, {"viscous", DampingKind::viscous}, {"none", DampingKind::none}});
   s.damping.coefficient = c.real("dynamics.damping.coefficient");
   if (s.damping.kind == DampingKind::local && s.damping.coefficient >= 1)
     problems.add(c.where("dynamics.damping.coefficient"), "dynamics.damping.coefficient",
@@ -421,10 +424,11 @@ RunSettings translate(const Config& c) {
       problems.add(c.where(k + "position"), k + "position", "the probe point is outside packing.box");
     s.probes.push_back({name, position, c.real(k + "radius")});
   }
-  s.stress_volume = c.string("output.stress_volume") == "sample" ? StressVolume::sample : StressVolume::layered;
+  s.stress_volume = choose<StressVolume>(c, "output.stress_volume",
+                                         {{"sample", StressVolume::sample}, {"layered", StressVolume::layered}});
   const std::string& normal = c.string("output.slice.normal");
   s.slice.enabled = normal != "none";
-  s.slice.axis = normal == "y" ? 1 : normal == "z" ? 2 : 0;
+  s.slice.axis = choose<int>(c, "output.slice.normal", {{"none", 0}, {"x", 0}, {"y", 1}, {"z", 2}});
   if (!c.is_auto("output.slice.position")) s.slice.position = c.real("output.slice.position");
   if (!c.is_auto("output.slice.thickness")) s.slice.thickness = c.real("output.slice.thickness");
   if (!s.slice.enabled && (!c.is_auto("output.slice.position") || !c.is_auto("output.slice.thickness")))

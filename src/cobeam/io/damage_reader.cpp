@@ -1,5 +1,7 @@
 #include "cobeam/io/damage_reader.hpp"
 
+#include "cobeam/core/case_values.hpp"
+
 #include <fmt/format.h>
 
 namespace cobeam::io {
@@ -7,28 +9,33 @@ namespace cobeam::io {
 using namespace config;
 
 void add_damage_keys(Schema& s) {
-  s.add(table("damage.removal", "RDEF (paper section 4.3): a live particle whose stress measure exceeds the limit is "
-                                "removed with all its bonds; present = on"));
+  s.add(table("damage.removal",
+              "RDEF (paper section 4.3): a live particle whose stress measure exceeds the limit is "
+              "removed with all its bonds; present = on"));
   s.add(choice("damage.removal.measure", {"trace", "mean"},
                "trace = tr(sigma), what the paper calls hydrostatic stress; mean = tr(sigma)/3")
             .default_value("trace"));
   s.add(real("damage.removal.limit", "Pa", "Stress limit (the paper: 200e6 on the trace)").required().positive());
   s.add(integer("damage.removal.check_every", "steps", "Steps between checks").default_value(1).min(1));
-  s.add(table("damage.rankine", "Rankine bond failure: a beam breaks alone when its peak tensile fibre stress exceeds "
-                                "the strength of its bond type; present = on"));
+  s.add(table("damage.rankine",
+              "Rankine bond failure: a beam breaks alone when its peak tensile fibre stress exceeds "
+              "the strength of its bond type; present = on"));
   s.add(real("damage.rankine.strength.*", "Pa",
              "Strength of the beams inside the material of this name, or of those between phases (key "
              "\"interface\"); a bond type without a strength does not fail")
             .optional()
             .positive());
   s.add(integer("damage.rankine.check_every", "steps", "Steps between checks").default_value(1).min(1));
-  s.add(table("damage.interface", "DDZM (paper eq. 10): every bond joining two phases is a damaging normal spring; "
-                                  "present = on"));
+  s.add(table("damage.interface",
+              "DDZM (paper eq. 10): every bond joining two phases is a damaging normal spring; "
+              "present = on"));
   s.add(real_or_auto("damage.interface.stiffness", "N/m", "K0; \"auto\" = axial stiffness k_n of the beam it replaces")
             .default_value("auto")
             .positive());
   s.add(real("damage.interface.critical_opening", "m", "u_c (give it, or strength)").optional().positive());
-  s.add(real("damage.interface.strength", "Pa", "Interface strength sigma_G: u_c = sigma_G A_s / K0").optional().positive());
+  s.add(real("damage.interface.strength", "Pa", "Interface strength sigma_G: u_c = sigma_G A_s / K0")
+            .optional()
+            .positive());
   s.add(real("damage.interface.fracture_energy", "J/m^2",
              "With strength: u_c = G_c / (2.5 sigma_G) and K0 = 2.5 sigma_G^2 A_s / G_c (stiffness must stay auto)")
             .optional()
@@ -53,7 +60,8 @@ DamageSettings read_damage(const Config& c, const std::vector<Material>& materia
   DamageSettings d;
   if (c.has("damage.removal")) {
     d.removal.enabled = true;
-    d.removal.measure = c.string("damage.removal.measure") == "mean" ? StressMeasure::mean : StressMeasure::first_invariant;
+    d.removal.measure = choose<StressMeasure>(
+        c, "damage.removal.measure", {{"trace", StressMeasure::first_invariant}, {"mean", StressMeasure::mean}});
     d.removal.limit = c.real("damage.removal.limit");
     d.removal.check_every = c.integer("damage.removal.check_every");
   }
@@ -98,20 +106,21 @@ DamageSettings read_damage(const Config& c, const std::vector<Material>& materia
       problems.add(c.where("damage.interface.fracture_energy"), "damage.interface.fracture_energy",
                    "a fracture energy needs damage.interface.strength");
     if (s.fracture_energy && s.stiffness)
-      problems.add(c.where("damage.interface.stiffness"), "damage.interface.stiffness",
-                   "with strength and fracture_energy the stiffness follows (K0 = 2.5 sigma^2 A_s / G_c): leave it \"auto\"");
-    const std::string& area = c.string("damage.interface.tributary_area");
-    s.area = area == "beam"    ? InterfaceSpringSettings::Area::beam
-             : area == "given" ? InterfaceSpringSettings::Area::given
-                               : InterfaceSpringSettings::Area::automatic;
+      problems.add(
+          c.where("damage.interface.stiffness"), "damage.interface.stiffness",
+          "with strength and fracture_energy the stiffness follows (K0 = 2.5 sigma^2 A_s / G_c): leave it \"auto\"");
+    using Area = InterfaceSpringSettings::Area;
+    s.area = choose<Area>(c, "damage.interface.tributary_area",
+                          {{"interface", Area::automatic}, {"beam", Area::beam}, {"given", Area::given}});
     if ((s.area == InterfaceSpringSettings::Area::given) != c.has("damage.interface.area"))
       problems.add(c.where("damage.interface"), "damage.interface.area",
                    "damage.interface.area is given exactly when tributary_area = \"given\"");
     if (c.has("damage.interface.area")) s.area_value = c.real("damage.interface.area");
     s.decay_ratio = c.real("damage.interface.decay_ratio");
     s.break_ratio = c.real("damage.interface.break_ratio");
-    const std::string& shear = c.string("damage.interface.shear");
-    s.shear = shear == "mixed" ? InterfaceShear::mixed : shear == "none" ? InterfaceShear::none : InterfaceShear::degraded;
+    s.shear = choose<InterfaceShear>(
+        c, "damage.interface.shear",
+        {{"degraded", InterfaceShear::degraded}, {"mixed", InterfaceShear::mixed}, {"none", InterfaceShear::none}});
     if (materials.size() < 2)
       problems.add(c.where("damage.interface"), "damage.interface",
                    "interface springs join two phases, but the case has one (add [[phases.inclusions]])");

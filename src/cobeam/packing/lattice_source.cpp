@@ -1,4 +1,5 @@
 // A regular lattice of touching spheres, FCC or simple cubic (packing/packing.hpp).
+#include "cobeam/core/case_values.hpp"
 #include "cobeam/packing/packing_source.hpp"
 
 namespace cobeam {
@@ -23,8 +24,8 @@ Component<PackingSourcePtr> lattice_source_component() {
                       .default_value("fcc"));
           },
           [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
-            const LatticeKind kind =
-                c.string(table + ".lattice") == "simple_cubic" ? LatticeKind::simple_cubic : LatticeKind::fcc;
+            const LatticeKind kind = choose<LatticeKind>(
+                c, table + ".lattice", {{"fcc", LatticeKind::fcc}, {"simple_cubic", LatticeKind::simple_cubic}});
             return std::make_shared<LatticeSource>(read_packing_common(c, problems), kind);
           }};
 }

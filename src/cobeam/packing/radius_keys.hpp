@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cobeam/core/case_schema.hpp"
+#include "cobeam/core/case_values.hpp"
 
 namespace cobeam {
 
@@ -27,10 +28,10 @@ inline void declare_radius_keys(config::Schema& s, const std::string& table, con
 template <class GeneratorSettings>
 void read_radius_keys(const config::Config& c, const std::string& table, GeneratorSettings& out) {
   out.particles = static_cast<std::size_t>(c.integer(table + ".particles"));
-  const std::string& dist = c.string(table + ".distribution");
-  out.distribution = dist == "monodisperse" ? RadiusDistribution::monodisperse
-                     : dist == "lognormal"  ? RadiusDistribution::lognormal
-                                            : RadiusDistribution::uniform;
+  out.distribution = choose<RadiusDistribution>(c, table + ".distribution",
+                                                {{"uniform", RadiusDistribution::uniform},
+                                                 {"monodisperse", RadiusDistribution::monodisperse},
+                                                 {"lognormal", RadiusDistribution::lognormal}});
   out.spread = c.real(table + ".spread");
   out.target_fraction = c.real(table + ".target_fraction");
 }
