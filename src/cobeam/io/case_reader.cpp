@@ -19,9 +19,8 @@ namespace {
 using namespace cobeam::config;
 namespace fs = std::filesystem;
 
-Schema make_schema() {
-  Schema s;
-  declare_packing_keys(s);
+// [bonding], [materials.NAME] and [phases].
+void add_bonding_and_phase_keys(Schema& s) {
   // [bonding]
   s.add(real("bonding.gap_tolerance", "mean diameters",
              "A pair whose gap |x_i - x_j| - R_i - R_j is at most this (times the mean diameter) is bonded")
@@ -86,6 +85,10 @@ Schema make_schema() {
             .length(3));
   s.add(real("phases.inclusions.[].radius", "m", "Cylinder and sphere: radius").optional().positive());
   s.add(real_array("phases.inclusions.[].box", "m", "Box: xmin ymin zmin xmax ymax zmax").optional().length(6));
+}
+
+// [probes.NAME], solver and [static].
+void add_probe_and_solver_keys(Schema& s) {
   // [probes.NAME]
   s.add(real_array("probes.*.position", "m", "Probe point: the Zhou stress averaged over a sphere around it")
             .required()
@@ -120,6 +123,10 @@ Schema make_schema() {
                      "the last load table")
             .default_value("auto")
             .non_negative());
+}
+
+// [dynamics], [temperature] and [boundary].
+void add_dynamics_keys(Schema& s) {
   // [dynamics]
   s.add(real_or_auto("dynamics.dt", "s", "Time step; \"auto\" = safety_factor x critical estimate")
             .default_value("auto")
@@ -154,6 +161,10 @@ Schema make_schema() {
             .positive());
   for (auto face : face_names)
     face_conditions().declare(s, "boundary." + std::string(face), "Condition on the face's layer", "free");
+}
+
+// [calibration].
+void add_calibration_keys(Schema& s) {
   // [calibration]
   s.add(real("calibration.poisson_tolerance", "", "Stop the r_mu search when |nu - target| is at most this")
             .default_value(0.005)
@@ -175,6 +186,10 @@ Schema make_schema() {
   s.add(string("calibration.file",
                "calibration.json read (and written) by calibration = \"auto\"; relative to the case file")
             .default_value("calibration.json"));
+}
+
+// [output].
+void add_output_keys(Schema& s) {
   // [output]
   s.add(integer("output.series_every", "steps", "Steps between rows of series.csv").default_value(100).min(1));
   s.add(integer("output.vtu_every", "steps", "Steps between VTU frames; 0 = first and last only")
@@ -198,11 +213,20 @@ Schema make_schema() {
   s.add(real_or_auto("output.slice.thickness", "m", "Slab thickness; \"auto\" = one mean diameter")
             .default_value("auto")
             .positive());
+}
+
+Schema make_schema() {
+  Schema s;
+  declare_packing_keys(s);
+  add_bonding_and_phase_keys(s);
+  add_probe_and_solver_keys(s);
+  add_dynamics_keys(s);
+  add_calibration_keys(s);
+  add_output_keys(s);
   add_damage_keys(s);
   return s;
 }
 
-// A table of (t, value) rows as a PiecewiseLinear; times must start at >= 0 and increase.
 // The [calibration] keys of one virtual tensile test (cobeam tensile, and each test of a calibration).
 TensileOptions read_tensile_options(const Config& c) {
   TensileOptions o;

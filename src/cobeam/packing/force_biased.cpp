@@ -35,12 +35,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::int64_t kProgressInterval = 100;  // iterations between progress reports
-constexpr double kRelaxation = 0.5;  // a sphere takes the sum of its pairs' pushes: damp overshoot
-constexpr double kMomentum = 0.8;    // heavy-ball: each move adds this times the previous one (tuned)
-constexpr double kOuterFloor = 1.005;  // the outer fraction rests at this times the target (tuned)
-constexpr double kStallProgress = 1e-6;        // relative rise of the inner fraction that counts
-constexpr std::int64_t kStallIterations = 500;  // on the floor without such a rise: jammed above it  // a sphere takes the sum of its pairs' pushes: damp overshoot
-constexpr double kOverlapBug = 1e-9;  // a final relative overlap above this is a bug
+constexpr double kRelaxation = 0.5;              // a sphere takes the sum of its pairs' pushes: damp overshoot
+constexpr double kMomentum = 0.8;                // heavy-ball: each move adds this times the previous one (tuned)
+constexpr double kOuterFloor = 1.005;            // the outer fraction rests at this times the target (tuned)
+constexpr double kStallProgress = 1e-6;          // relative rise of the inner fraction that counts
+constexpr std::int64_t kStallIterations = 500;   // on the floor without such a rise: jammed above it  // a sphere takes
+                                                 // the sum of its pairs' pushes: damp overshoot
+constexpr double kOverlapBug = 1e-9;             // a final relative overlap above this is a bug
 constexpr int kMaxCellsPerAxis = 1024;
 
 struct alignas(32) Record {
@@ -77,8 +78,8 @@ class Grid {
   std::uint32_t cell_of(const Vec3& x) const {
     std::size_t c[3];
     for (int k = 0; k < 3; ++k)
-      c[k] = static_cast<std::size_t>(std::clamp(static_cast<int>(std::floor((x[k] - lo_[k]) * inv_width_[k])), 0,
-                                                 dims_[k] - 1));
+      c[k] = static_cast<std::size_t>(
+          std::clamp(static_cast<int>(std::floor((x[k] - lo_[k]) * inv_width_[k])), 0, dims_[k] - 1));
     return static_cast<std::uint32_t>((c[2] * dims_[1] + c[1]) * dims_[0] + c[0]);
   }
 
@@ -146,6 +147,96 @@ void clamp_to_walls(Vec3& x, double r, const Box& box) {
   }
 }
 
+// Orders the particles by cell of a grid of `cell_size`, so that neighbours are close in memory.
+void order_by_cell(Grid& grid, const Box& box, double cell_size, std::vector<Vec3>& x, std::vector<double>& a) {
+  const std::size_t n = x.size();
+  grid.build(x, box, cell_size);
+  std::vector<std::uint32_t> cell(n), order(n);
+  for (std::size_t i = 0; i < n; ++i) cell[i] = grid.cell_of(x[i]);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t p, std::uint32_t q) { return cell[p] < cell[q] || (cell[p] == cell[q] && p < q); });
+  std::vector<Vec3> x_sorted(n);
+  std::vector<double> a_sorted(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x_sorted[i] = x[order[i]];
+    a_sorted[i] = a[order[i]];
+  }
+  x.swap(x_sorted);
+  a.swap(a_sorted);
+}
+
+// One iteration's pushes of the overlapping pairs at the outer scale s_out (grid built at it),
+// into `push`; returns the inner scale: the smallest d / (a_i + a_j) of those pairs, or s_out.
+double push_apart(const Grid& grid, const std::vector<Vec3>& x, const std::vector<double>& a,
+                  const std::vector<double>& weight, double s_out, std::vector<Record>& slot,
+                  std::vector<Record>& slot_push, std::vector<Vec3>& push) {
+  const std::size_t n = x.size();
+  // The pair loop runs on a copy in cell order (x, y, z, a in one 32-byte record): neighbours are
+  // then close in memory.
+  const std::vector<std::uint32_t>& order = grid.order();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    slot[k] = {x[i][0], x[i][1], x[i][2], a[i]};
+    slot_push[k] = {0, 0, 0, weight[i]};
+  }
+  double s_in = s_out;  // pairs not overlapping at s_out have d / (a_i + a_j) >= s_out
+  grid.for_each_pair([&](std::uint32_t k, std::uint32_t l) {
+    const Record& p = slot[k];
+    const Record& q = slot[l];
+    const double dx = q.v[0] - p.v[0], dy = q.v[1] - p.v[1], dz = q.v[2] - p.v[2];
+    const double a_sum = p.v[3] + q.v[3];
+    const double sigma = a_sum * s_out;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 >= sigma * sigma) return;
+    const double dist = std::sqrt(d2);
+    s_in = std::min(s_in, dist / a_sum);
+    // Coincident centres (measure zero, but possible): push along x, deterministically.
+    const double nx = dist > 0 ? dx / dist : 1.0, ny = dist > 0 ? dy / dist : 0.0, nz = dist > 0 ? dz / dist : 0.0;
+    Record& pp = slot_push[k];
+    Record& qp = slot_push[l];
+    const double step = kRelaxation * (sigma - dist) / (pp.v[3] + qp.v[3]);
+    const double sp = step * qp.v[3], sq = step * pp.v[3];
+    pp.v[0] -= sp * nx;
+    pp.v[1] -= sp * ny;
+    pp.v[2] -= sp * nz;
+    qp.v[0] += sq * nx;
+    qp.v[1] += sq * ny;
+    qp.v[2] += sq * nz;
+  });
+  for (std::size_t k = 0; k < n; ++k) push[order[k]] = Vec3(slot_push[k].v[0], slot_push[k].v[1], slot_push[k].v[2]);
+  return s_in;
+}
+
+// The packing at the final scale, and a final cell check of its overlaps (as LS reports them).
+void finish_packing(FbResult& r, const Box& box, const std::vector<Vec3>& x, const std::vector<double>& a,
+                    double s_final, double max_a) {
+  const std::size_t n = x.size();
+  r.radius_scale = s_final;
+  r.packing.box = box;
+  r.packing.centre = x;
+  r.packing.radius.resize(n);
+  double solid = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    r.packing.radius[i] = a[i] * s_final;
+    solid += 4.0 / 3.0 * kPi * r.packing.radius[i] * r.packing.radius[i] * r.packing.radius[i];
+  }
+  r.fraction = solid / box.volume();
+  r.max_overlap = -1;
+  r.max_wall_overlap = -1;
+  const CellList cells(r.packing.centre, box, 2.0 * max_a * s_final);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ri = r.packing.radius[i];
+    cells.for_each_near(x[i], [&](std::size_t k) {
+      if (k <= i) return;
+      const double sigma = ri + r.packing.radius[k];
+      r.max_overlap = std::max(r.max_overlap, (sigma - (x[k] - x[i]).norm()) / sigma);
+    });
+    for (int k = 0; k < 3; ++k)
+      r.max_wall_overlap = std::max(r.max_wall_overlap, (ri - std::min(x[i][k] - box.lo[k], box.hi[k] - x[i][k])) / ri);
+  }
+}
+
 }  // namespace
 
 FbResult generate_force_biased_packing(const FbSettings& set) {
@@ -172,34 +263,20 @@ FbResult generate_force_biased_packing(const FbSettings& set) {
   const double s_target = scale_of(set.target_fraction);
   for (int k = 0; k < 3; ++k)
     if (size[k] <= 2.0 * max_a * s_target)
-      throw UserError(fmt::format("force-biased packing: the box is only {:.3g} largest final diameters wide on "
-                                  "axis {}; lower the target fraction or use more, smaller particles",
-                                  size[k] / (2.0 * max_a * s_target), "xyz"[k]));
+      throw UserError(
+          fmt::format("force-biased packing: the box is only {:.3g} largest final diameters wide on "
+                      "axis {}; lower the target fraction or use more, smaller particles",
+                      size[k] / (2.0 * max_a * s_target), "xyz"[k]));
 
   Grid grid;
-  {  // Order the particles by cell of the final-size grid, so that neighbours are close in memory.
-    grid.build(x, box, 2.0 * max_a * s_target);
-    std::vector<std::uint32_t> cell(n), order(n);
-    for (std::size_t i = 0; i < n; ++i) cell[i] = grid.cell_of(x[i]);
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t p, std::uint32_t q) { return cell[p] < cell[q] || (cell[p] == cell[q] && p < q); });
-    std::vector<Vec3> x_sorted(n);
-    std::vector<double> a_sorted(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      x_sorted[i] = x[order[i]];
-      a_sorted[i] = a[order[i]];
-    }
-    x.swap(x_sorted);
-    a.swap(a_sorted);
-  }
+  order_by_cell(grid, box, 2.0 * max_a * s_target, x, a);
 
   double phi_out = set.initial_outer_fraction;
   double s_out = scale_of(phi_out);
   for (std::size_t i = 0; i < n; ++i) clamp_to_walls(x[i], a[i] * s_out, box);
   std::vector<Vec3> push(n), last(n, Vec3::Zero());
   std::vector<Record> slot(n), slot_push(n);  // cell-ordered copies: x, y, z, a and push, a^3
-  std::vector<double> weight(n);  // a^3: the share of a push is the partner's a^3 over the pair's
+  std::vector<double> weight(n);              // a^3: the share of a push is the partner's a^3 over the pair's
   for (std::size_t i = 0; i < n; ++i) weight[i] = a[i] * a[i] * a[i];
 
   FbResult r;
@@ -210,42 +287,9 @@ FbResult generate_force_biased_packing(const FbSettings& set) {
   std::int64_t best_at = 0;
   for (std::int64_t it = 0;; ++it) {
     grid.build(x, box, 2.0 * max_a * s_out);
-    // The pair loop runs on a copy in cell order (x, y, z, a in one 32-byte record): neighbours are
-    // then close in memory.
-    const std::vector<std::uint32_t>& order = grid.order();
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t i = order[k];
-      slot[k] = {x[i][0], x[i][1], x[i][2], a[i]};
-      slot_push[k] = {0, 0, 0, weight[i]};
-    }
-    double s_in = s_out;  // pairs not overlapping at s_out have d / (a_i + a_j) >= s_out
-    grid.for_each_pair([&](std::uint32_t k, std::uint32_t l) {
-      const Record& p = slot[k];
-      const Record& q = slot[l];
-      const double dx = q.v[0] - p.v[0], dy = q.v[1] - p.v[1], dz = q.v[2] - p.v[2];
-      const double a_sum = p.v[3] + q.v[3];
-      const double sigma = a_sum * s_out;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= sigma * sigma) return;
-      const double dist = std::sqrt(d2);
-      s_in = std::min(s_in, dist / a_sum);
-      // Coincident centres (measure zero, but possible): push along x, deterministically.
-      const double nx = dist > 0 ? dx / dist : 1.0, ny = dist > 0 ? dy / dist : 0.0, nz = dist > 0 ? dz / dist : 0.0;
-      Record& pp = slot_push[k];
-      Record& qp = slot_push[l];
-      const double step = kRelaxation * (sigma - dist) / (pp.v[3] + qp.v[3]);
-      const double sp = step * qp.v[3], sq = step * pp.v[3];
-      pp.v[0] -= sp * nx;
-      pp.v[1] -= sp * ny;
-      pp.v[2] -= sp * nz;
-      qp.v[0] += sq * nx;
-      qp.v[1] += sq * ny;
-      qp.v[2] += sq * nz;
-    });
-    for (std::size_t k = 0; k < n; ++k) push[order[k]] = Vec3(slot_push[k].v[0], slot_push[k].v[1], slot_push[k].v[2]);
+    double s_in = push_apart(grid, x, a, weight, s_out, slot, slot_push, push);
     for (std::size_t i = 0; i < n; ++i)
-      for (int k = 0; k < 3; ++k)
-        s_in = std::min(s_in, std::min(x[i][k] - box.lo[k], box.hi[k] - x[i][k]) / a[i]);
+      for (int k = 0; k < 3; ++k) s_in = std::min(s_in, std::min(x[i][k] - box.lo[k], box.hi[k] - x[i][k]) / a[i]);
     const double phi_in = fraction_of(s_in);
     r.iterations = it;
     if (phi_in >= set.target_fraction) {
@@ -258,9 +302,10 @@ FbResult generate_force_biased_packing(const FbSettings& set) {
     if (phi_out - phi_in <= 1e-12 * phi_out) {
       s_final = s_in * (1.0 - 4.0 * std::numeric_limits<double>::epsilon());  // strictly no overlap
       r.stop = FbResult::Stop::stalled;
-      r.stop_reason = fmt::format("stalled: the outer and inner fractions met at {:.6f}, below the target {}, "
-                                  "after {} iterations",
-                                  phi_in, set.target_fraction, it);
+      r.stop_reason = fmt::format(
+          "stalled: the outer and inner fractions met at {:.6f}, below the target {}, "
+          "after {} iterations",
+          phi_in, set.target_fraction, it);
       break;
     }
     if (set.max_iterations > 0 && it >= set.max_iterations) {
@@ -298,35 +343,11 @@ FbResult generate_force_biased_packing(const FbSettings& set) {
     }
   }
 
-  // The packing, and a final cell check of its overlaps (as LS reports them).
-  r.radius_scale = s_final;
-  r.packing.box = box;
-  r.packing.centre = x;
-  r.packing.radius.resize(n);
-  double solid = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    r.packing.radius[i] = a[i] * s_final;
-    solid += 4.0 / 3.0 * kPi * r.packing.radius[i] * r.packing.radius[i] * r.packing.radius[i];
-  }
-  r.fraction = solid / volume;
-  r.max_overlap = -1;
-  r.max_wall_overlap = -1;
-  const CellList cells(r.packing.centre, box, 2.0 * max_a * s_final);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double ri = r.packing.radius[i];
-    cells.for_each_near(x[i], [&](std::size_t k) {
-      if (k <= i) return;
-      const double sigma = ri + r.packing.radius[k];
-      r.max_overlap = std::max(r.max_overlap, (sigma - (x[k] - x[i]).norm()) / sigma);
-    });
-    for (int k = 0; k < 3; ++k)
-      r.max_wall_overlap =
-          std::max(r.max_wall_overlap, (ri - std::min(x[i][k] - box.lo[k], box.hi[k] - x[i][k])) / ri);
-  }
+  finish_packing(r, box, x, a, s_final, max_a);
   r.seconds = elapsed();
-  COBEAM_VERIFY(r.max_overlap <= kOverlapBug && r.max_wall_overlap <= kOverlapBug,
-                "force-biased packing ends with an overlap: pairs " << r.max_overlap << ", walls "
-                                                                     << r.max_wall_overlap);
+  COBEAM_VERIFY(
+      r.max_overlap <= kOverlapBug && r.max_wall_overlap <= kOverlapBug,
+      "force-biased packing ends with an overlap: pairs " << r.max_overlap << ", walls " << r.max_wall_overlap);
   return r;
 }
 

@@ -50,9 +50,9 @@ constexpr double kMinSeparationSpeed = 1e-10;  // floor of the outgoing normal s
 constexpr double kThermostatGain = 1.1;        // rescale when the kinetic energy grew by 10 %
 constexpr std::int64_t kEpochEventsPerParticle = 20;
 constexpr std::int64_t kProgressInterval = 100000;
-constexpr double kOverlapBug = 1e-9;           // a final relative overlap above this is a bug
-constexpr double kRegionMargin = 0.5;          // region margin, in mean final radii (tuned)
-constexpr double kRegionTolerance = 1e-9;      // slack of the region overlap test (internal units)
+constexpr double kOverlapBug = 1e-9;       // a final relative overlap above this is a bug
+constexpr double kRegionMargin = 0.5;      // region margin, in mean final radii (tuned)
+constexpr double kRegionTolerance = 1e-9;  // slack of the region overlap test (internal units)
 
 // ---------------------------------------------------------------------------------------------
 // Kinematics
@@ -60,8 +60,7 @@ constexpr double kRegionTolerance = 1e-9;      // slack of the region overlap te
 // See ls_detail::pair_contact_time. f(tau) = a tau^2 + 2 b tau + c with a = du^2 - g^2,
 // b = dr.du - sigma g (the gap rate times sigma at contact), c = dr^2 - sigma^2 (> 0: apart).
 // `hit` is computed without branches (most pairs miss); the root only for the few that hit.
-inline double contact_time(double rx, double ry, double rz, double ux, double uy, double uz, double sigma,
-                           double g) {
+inline double contact_time(double rx, double ry, double rz, double ux, double uy, double uz, double sigma, double g) {
   const double b = rx * ux + ry * uy + rz * uz - sigma * g;
   const double a = ux * ux + uy * uy + uz * uz - g * g;
   const double c = rx * rx + ry * ry + rz * rz - sigma * sigma;
@@ -106,10 +105,10 @@ using Rng = PackingRng;
 // final radius of particle i is a_i), m = 1, kT = 1 (v_T = 1).
 
 struct alignas(64) Body {  // one cache line
-  double x[3];  // position at time t
-  double v[3];  // velocity
-  double t;     // time of x
-  double a;     // size factor: R = a s(t)
+  double x[3];             // position at time t
+  double v[3];             // velocity
+  double t;                // time of x
+  double a;                // size factor: R = a s(t)
 };
 
 struct Region {
@@ -251,13 +250,17 @@ struct Contact {
   std::uint32_t partner = 0;        // pair: the other particle
   std::uint32_t partner_count = 0;  // pair: its trajectory counter at prediction time
   ContactKind kind = ContactKind::none;
-  std::uint8_t wall = 0;            // wall: 2 * axis + (1 for the high wall)
+  std::uint8_t wall = 0;  // wall: 2 * axis + (1 for the high wall)
 };
 
 class Engine {
  public:
   explicit Engine(const LsSettings& settings) : set_(settings) {}
   LsResult run();
+  // run()'s two parts: the sizes, the random start (RSA placement, velocities) and the grid; then
+  // the events until a stop criterion.
+  void set_up();
+  LsResult event_loop();
 
  private:
   // set-up
@@ -323,10 +326,10 @@ class Engine {
   double margin_ = 0;          // base region margin (internal units)
   double mean_a_ = 1;          // mean size factor
   double length_[3] = {0, 0, 0};
-  int dims_[3] = {1, 1, 1};    // grid of region centres
+  int dims_[3] = {1, 1, 1};  // grid of region centres
   double width_[3] = {1, 1, 1};
 
-  std::vector<std::uint32_t> out_;    // output index of each internal particle
+  std::vector<std::uint32_t> out_;  // output index of each internal particle
   std::vector<Body> body_;
   std::vector<std::uint32_t> count_;  // trajectory counters
   std::vector<Region> region_;
@@ -337,10 +340,10 @@ class Engine {
   std::vector<double> exit_;
   EventHeap heap_;
 
-  double s0_ = 0;      // growth factor at t = 0 of the current thermostat interval
-  double gamma_ = 0;   // ds/dt
-  double t_now_ = 0;   // time of the last processed event
-  double sumv2_ = 0;   // sum of |v|^2, kept up to date event by event
+  double s0_ = 0;     // growth factor at t = 0 of the current thermostat interval
+  double gamma_ = 0;  // ds/dt
+  double t_now_ = 0;  // time of the last processed event
+  double sumv2_ = 0;  // sum of |v|^2, kept up to date event by event
 
   std::int64_t events_ = 0, collisions_ = 0, wall_hits_ = 0, rebuilds_ = 0, stale_ = 0;
   std::int64_t epoch_events_ = 0, epoch_collisions_ = 0;  // current thermostat interval
@@ -352,8 +355,7 @@ class Engine {
 void Engine::validate() const {
   const LsSettings& s = set_;
   if (s.particles == 0) throw UserError("LS packing: the particle count must be positive");
-  if (s.particles > kIndexMask)
-    throw UserError(fmt::format("LS packing: {} particles is too many", s.particles));
+  if (s.particles > kIndexMask) throw UserError(fmt::format("LS packing: {} particles is too many", s.particles));
   const Vec3 size = s.box.size();
   if (!(size.minCoeff() > 0) || !std::isfinite(size.maxCoeff()))
     throw UserError("LS packing: the box must have a positive, finite size on every axis");
@@ -380,10 +382,11 @@ void Engine::set_up_grid(double max_rho) {
   for (int k = 0; k < 3; ++k) {
     const double cells = std::floor(length_[k] / min_width);
     if (periodic_ && cells < 3)
-      throw UserError(fmt::format("LS packing: a periodic box needs room for 3 neighbour cells (each one "
-                                  "largest final diameter plus one mean radius) per axis; axis {} has room "
-                                  "for {:.3g}: use more particles or a more cubic box",
-                                  "xyz"[k], length_[k] / min_width));
+      throw UserError(
+          fmt::format("LS packing: a periodic box needs room for 3 neighbour cells (each one "
+                      "largest final diameter plus one mean radius) per axis; axis {} has room "
+                      "for {:.3g}: use more particles or a more cubic box",
+                      "xyz"[k], length_[k] / min_width));
     dims_[k] = static_cast<int>(std::clamp(cells, 1.0, 1024.0));
     width_[k] = length_[k] / dims_[k];
     total *= static_cast<std::size_t>(dims_[k]);
@@ -402,8 +405,8 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
     dims[k] = static_cast<int>(std::clamp(std::floor(length_[k] / min_width), 1.0, 1024.0));
     width[k] = length_[k] / dims[k];
   }
-  const std::size_t n_cells = static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
-                              static_cast<std::size_t>(dims[2]);
+  const std::size_t n_cells =
+      static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]);
   constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
   std::vector<std::uint32_t> head(n_cells, none), next(n_, none);
   std::vector<std::uint32_t> order(n_);
@@ -436,10 +439,10 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
               q[k] = (q[k] + dims[k]) % dims[k];
             }
             if (!inside) continue;
-            const std::size_t cell = (static_cast<std::size_t>(q[2]) * static_cast<std::size_t>(dims[1]) +
-                                      static_cast<std::size_t>(q[1])) *
-                                         static_cast<std::size_t>(dims[0]) +
-                                     static_cast<std::size_t>(q[0]);
+            const std::size_t cell =
+                (static_cast<std::size_t>(q[2]) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(q[1])) *
+                    static_cast<std::size_t>(dims[0]) +
+                static_cast<std::size_t>(q[0]);
             for (std::uint32_t o = head[cell]; o != none; o = next[o]) {
               double d2 = 0;
               for (int k = 0; k < 3; ++k) {
@@ -456,14 +459,15 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
           }
     }
     if (!ok)
-      throw UserError(fmt::format("LS packing: random sequential addition could not place particle {} of {} "
-                                  "at the initial fraction; lower initial_fraction or enlarge the box",
-                                  placed + 1, n_));
+      throw UserError(
+          fmt::format("LS packing: random sequential addition could not place particle {} of {} "
+                      "at the initial fraction; lower initial_fraction or enlarge the box",
+                      placed + 1, n_));
     x_by_output[p] = x;
-    const std::size_t cell = (static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(dims[1]) +
-                              static_cast<std::size_t>(c[1])) *
-                                 static_cast<std::size_t>(dims[0]) +
-                             static_cast<std::size_t>(c[0]);
+    const std::size_t cell =
+        (static_cast<std::size_t>(c[2]) * static_cast<std::size_t>(dims[1]) + static_cast<std::size_t>(c[1])) *
+            static_cast<std::size_t>(dims[0]) +
+        static_cast<std::size_t>(c[0]);
     next[p] = head[cell];
     head[cell] = p;
   }
@@ -486,8 +490,8 @@ void Engine::link_neighbours(std::uint32_t i, bool only_higher) {
   // has >= 3 cells per axis, so no cell is visited twice).
   const Region& ri = region_[i];
   const int cx = static_cast<int>(grid_cell_[i] % static_cast<std::uint32_t>(dims_[0]));
-  const int cy = static_cast<int>(grid_cell_[i] / static_cast<std::uint32_t>(dims_[0]) %
-                                  static_cast<std::uint32_t>(dims_[1]));
+  const int cy =
+      static_cast<int>(grid_cell_[i] / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1]));
   const int cz = static_cast<int>(grid_cell_[i] / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
   std::size_t cells[27];
   int n_cells = 0;
@@ -542,7 +546,8 @@ void Engine::link_neighbours(std::uint32_t i, bool only_higher) {
 }
 
 void Engine::unlink(std::uint32_t from, std::uint32_t who) {
-  COBEAM_VERIFY(neighbours_.remove(from, who), "neighbour lists are not symmetric: " << who << " missing from " << from);
+  COBEAM_VERIFY(neighbours_.remove(from, who),
+                "neighbour lists are not symmetric: " << who << " missing from " << from);
 }
 
 void Engine::rebuild_region(std::uint32_t i, double t) {
@@ -611,15 +616,14 @@ void Engine::scan(std::uint32_t i, double t, Contact& best) const {
     const double ry = bj.x[1] + bj.v[1] * dtj + it->shift(1) * l1 - xi1;
     const double rz = bj.x[2] + bj.v[2] * dtj + it->shift(2) * l2 - xi2;
     const double sum_a = bi.a + bj.a;
-    const double tau = contact_time(rx, ry, rz, bj.v[0] - bi.v[0], bj.v[1] - bi.v[1], bj.v[2] - bi.v[2],
-                                    sum_a * s, sum_a * gamma_);
+    const double tau =
+        contact_time(rx, ry, rz, bj.v[0] - bi.v[0], bj.v[1] - bi.v[1], bj.v[2] - bi.v[2], sum_a * s, sum_a * gamma_);
     if (tau < best_tau) {
       best_tau = tau;
       best_j = j;
     }
   }
-  if (best_j < n_ && t + best_tau < best.time)
-    best = {t + best_tau, best_j, count_[best_j], ContactKind::pair, 0};
+  if (best_j < n_ && t + best_tau < best.time) best = {t + best_tau, best_j, count_[best_j], ContactKind::pair, 0};
 }
 
 double Engine::exit_of(std::uint32_t i, double t) const {
@@ -738,8 +742,8 @@ OverlapCheck check_overlaps(const Packing& p, bool periodic) {
     if (periodic && dims[k] < 3) dims[k] = 1;  // (cannot happen: the engine needs 3 cells) brute force
     width[k] = size[k] / dims[k];
   }
-  const std::size_t n_cells = static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
-                              static_cast<std::size_t>(dims[2]);
+  const std::size_t n_cells =
+      static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]);
   auto coord = [&](const Vec3& x, int k) {
     return std::clamp(static_cast<int>(std::floor((x[k] - p.box.lo[k]) / width[k])), 0, dims[k] - 1);
   };
@@ -823,13 +827,19 @@ LsResult Engine::finish(double t_final, double s_final, LsResult::Stop stop, std
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   COBEAM_VERIFY(r.max_overlap <= kOverlapBug && r.max_wall_overlap <= kOverlapBug,
                 "LS packing ends with an overlap: pairs " << r.max_overlap << ", walls " << r.max_wall_overlap);
-  log::debug("LS packing: {} ({} events: {} collisions, {} wall hits, {} region rebuilds; {} stale predictions; "
-             "{:.3g} s)",
-             r.stop_reason, events_, collisions_, wall_hits_, rebuilds_, stale_, r.seconds);
+  log::debug(
+      "LS packing: {} ({} events: {} collisions, {} wall hits, {} region rebuilds; {} stale predictions; "
+      "{:.3g} s)",
+      r.stop_reason, events_, collisions_, wall_hits_, rebuilds_, stale_, r.seconds);
   return r;
 }
 
 LsResult Engine::run() {
+  set_up();
+  return event_loop();
+}
+
+void Engine::set_up() {
   start_ = std::chrono::steady_clock::now();
   validate();
   n_ = static_cast<std::uint32_t>(set_.particles);
@@ -850,9 +860,10 @@ LsResult Engine::run() {
   for (int k = 0; k < 3; ++k) {
     length_[k] = size[k] / ell_;
     if (!periodic_ && length_[k] <= 2.0 * max_a)
-      throw UserError(fmt::format("LS packing: the box is only {:.3g} largest final diameters wide on axis {}; "
-                                  "lower the target fraction or use more, smaller particles",
-                                  length_[k] / (2.0 * max_a), "xyz"[k]));
+      throw UserError(
+          fmt::format("LS packing: the box is only {:.3g} largest final diameters wide on axis {}; "
+                      "lower the target fraction or use more, smaller particles",
+                      length_[k] / (2.0 * max_a), "xyz"[k]));
   }
   mean_a_ = sum_a / n_;
   margin_ = kRegionMargin * mean_a_;
@@ -907,7 +918,9 @@ LsResult Engine::run() {
   }
   for (std::uint32_t i = 0; i < n_; ++i) link_neighbours(i, true);
   rescale_and_rebuild();
+}
 
+LsResult Engine::event_loop() {
   const double nd = static_cast<double>(n_);
   const std::int64_t epoch_cap = kEpochEventsPerParticle * static_cast<std::int64_t>(n_) + 1000;
   const std::int64_t zero_run_cap = 10 * static_cast<std::int64_t>(n_) + 1000;
@@ -926,11 +939,12 @@ LsResult Engine::run() {
     const double t_target = (1.0 - s0_) / gamma_;
     if (top.time >= t_target) {
       // The pressure of the running interval, unless it is too short to be meaningful.
-      if (t_target > 0 && epoch_collisions_ > 0 && (epoch_collisions_ >= static_cast<std::int64_t>(n_) || pressure_ == 0))
+      if (t_target > 0 && epoch_collisions_ > 0 &&
+          (epoch_collisions_ >= static_cast<std::int64_t>(n_) || pressure_ == 0))
         pressure_ = interval_pressure(t_target);
-      return finish(t_target, 1.0, LsResult::Stop::target_fraction,
-                    fmt::format("target packing fraction {} reached (reduced pressure {:.4g})",
-                                set_.target_fraction, pressure_));
+      return finish(
+          t_target, 1.0, LsResult::Stop::target_fraction,
+          fmt::format("target packing fraction {} reached (reduced pressure {:.4g})", set_.target_fraction, pressure_));
     }
     if (sumv2_ > kThermostatGain * 3.0 * nd || epoch_events_ >= epoch_cap) {
       // End of a thermostat interval: pressure, jamming and stall checks, then rescale.

@@ -187,17 +187,20 @@ LinearSolve conjugate_gradients(const BlockSparseMatrix& a, const Preconditioner
   return out;
 }
 
-}  // namespace
+// What every Newton step of solve_static reuses: the start state's stiffness restricted to the
+// free unknowns, its preconditioner and rigid modes, the mask and the length scale.
+struct NewtonSystem {
+  const BlockSparseMatrix& matrix;
+  const Preconditioner& preconditioner;
+  const RigidModes& modes;
+  const FreeMask& free;
+  double scale;
+};
 
-StaticResult solve_static(Model& model, const Constraints& constraints, double time, const StaticOptions& o) {
-  const auto t_setup = std::chrono::steady_clock::now();
-  Particles& p = model.particles;
-  const std::size_t n = p.size();
-  StaticResult result;
-  const double scale = p.mean_radius();
-  COBEAM_VERIFY(scale > 0, "particles without radius");
-
-  // Unknowns: a particle without an intact bond is left where it is.
+// Unknowns: the free components of every particle with an intact bond (one without is left
+// where it is).
+FreeMask free_unknowns(const Model& model, const Constraints& constraints) {
+  const std::size_t n = model.particles.size();
   std::vector<std::uint8_t> bonded(n, 0);
   for (std::size_t k = 0; k < model.bonds.size(); ++k) {
     if (model.bonds.broken[k]) continue;
@@ -208,6 +211,64 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
     if (bonded[k])
       free[k] = static_cast<std::uint8_t>((~constraints.translation_mask(k) & 7u) |
                                           ((~constraints.rotation_mask(k) & 7u) << 3));
+  return free;
+}
+
+// The Newton steps from the current state, whose residual measure is `current` and right-hand
+// side `rhs`; `measure` re-evaluates it after each step (and updates force_scale).
+template <class MeasureFn>
+void newton_iterations(Model& model, const NewtonSystem& sys, const StaticOptions& o, Vector& rhs, double current,
+                       const double& force_scale, MeasureFn&& measure, StaticResult& result) {
+  // Modified Newton: the stiffness of the start state serves every step. It lacks the geometric
+  // stiffness of the bond forces, whose relative size is the strain, so each step multiplies the
+  // residual by 10-30 x the strain (measured): two or three steps reach 1e-6.
+  Vector delta;
+  double useful = o.first_linear_reduction;  // the reduction beyond which a linear solve is wasted
+  int stalled = 0;
+  for (int it = 1; it <= o.max_newton_iterations; ++it) {
+    const double reduction = std::clamp(std::max(0.1 * o.residual_tolerance / current, useful), 1e-12, 0.1);
+    const double previous = current;
+    const LinearSolve ls = conjugate_gradients(sys.matrix, sys.preconditioner, sys.modes, rhs, delta,
+                                               reduction * current * force_scale, o.max_linear_iterations);
+    sys.modes.remove_mean_motion(delta);
+    move_particles(model.particles, sys.scale, delta);
+    evaluate_loads(model);
+    current = measure();
+    result.newton_iterations = it;
+    result.linear_iterations += ls.iterations;
+    result.linear_history.push_back(ls.iterations);
+    result.linear_residual = ls.relative_residual;
+    log::debug("static solve: Newton step {}: {} CG iterations to {:.2e}, residual {:.3e}", it, ls.iterations,
+               ls.relative_residual, current);
+    if (current < o.residual_tolerance) {
+      result.converged = true;
+      break;
+    }
+    // Round-off floor: positions are absolute coordinates, so bond elongations carry an error of
+    // ~1e-16 of the sample size, which caps how far the residual can fall (~1e-8 of the mean bond
+    // force in a heated, nearly stress-free sample). Two steps in a row without halving it: stop.
+    stalled = current > 0.5 * previous ? stalled + 1 : 0;
+    if (stalled == 2) {
+      log::warn("static solve: the residual stalls at {:.3g} (round-off), above the tolerance {:.3g}", current,
+                o.residual_tolerance);
+      break;
+    }
+    useful = 0.1 * current / previous;
+    load_vector(model.particles, sys.free, sys.scale, rhs);
+  }
+}
+
+}  // namespace
+
+StaticResult solve_static(Model& model, const Constraints& constraints, double time, const StaticOptions& o) {
+  const auto t_setup = std::chrono::steady_clock::now();
+  Particles& p = model.particles;
+  const std::size_t n = p.size();
+  StaticResult result;
+  const double scale = p.mean_radius();
+  COBEAM_VERIFY(scale > 0, "particles without radius");
+
+  const FreeMask free = free_unknowns(model, constraints);
 
   // Loads at the entry state, then the prescribed positions. The first linear solve is about the
   // entry state with the prescribed increment as Dirichlet data, so it gives the linear answer
@@ -284,44 +345,9 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   result.multigrid = preconditioner.stats();
   result.setup_seconds = seconds_since(t_setup);
 
-  // Modified Newton: the stiffness of the start state serves every step. It lacks the geometric
-  // stiffness of the bond forces, whose relative size is the strain, so each step multiplies the
-  // residual by 10-30 x the strain (measured): two or three steps reach 1e-6.
   const auto t_solve = std::chrono::steady_clock::now();
-  Vector delta;
-  double useful = o.first_linear_reduction;  // the reduction beyond which a linear solve is wasted
-  int stalled = 0;
-  for (int it = 1; it <= o.max_newton_iterations; ++it) {
-    const double reduction = std::clamp(std::max(0.1 * o.residual_tolerance / current, useful), 1e-12, 0.1);
-    const double previous = current;
-    const LinearSolve ls = conjugate_gradients(a, preconditioner, modes, rhs, delta, reduction * current * force_scale,
-                                               o.max_linear_iterations);
-    modes.remove_mean_motion(delta);
-    move_particles(p, scale, delta);
-    evaluate_loads(model);
-    current = measure();
-    result.newton_iterations = it;
-    result.linear_iterations += ls.iterations;
-    result.linear_history.push_back(ls.iterations);
-    result.linear_residual = ls.relative_residual;
-    log::debug("static solve: Newton step {}: {} CG iterations to {:.2e}, residual {:.3e}", it, ls.iterations,
-               ls.relative_residual, current);
-    if (current < o.residual_tolerance) {
-      result.converged = true;
-      break;
-    }
-    // Round-off floor: positions are absolute coordinates, so bond elongations carry an error of
-    // ~1e-16 of the sample size, which caps how far the residual can fall (~1e-8 of the mean bond
-    // force in a heated, nearly stress-free sample). Two steps in a row without halving it: stop.
-    stalled = current > 0.5 * previous ? stalled + 1 : 0;
-    if (stalled == 2) {
-      log::warn("static solve: the residual stalls at {:.3g} (round-off), above the tolerance {:.3g}", current,
-                o.residual_tolerance);
-      break;
-    }
-    useful = 0.1 * current / previous;
-    load_vector(p, free, scale, rhs);
-  }
+  NewtonSystem system{a, preconditioner, modes, free, scale};
+  newton_iterations(model, system, o, rhs, current, force_scale, measure, result);
   result.solve_seconds = seconds_since(t_solve);
   finish();
   return result;
