@@ -196,8 +196,15 @@ void expect_observations_match(const Model& m, const TemperatureField& before, d
   EXPECT_GT(std::abs(reference - thermal_work(p, b, before, 0.0)), 1e6 * 64 * eps * magnitude_sum);
 }
 
+// The kernel pass observing the step from `before` to the particles' field, then the checks above.
+void observe_and_check(Model& m, const TemperatureField& before, double dt) {
+  BondKernelOptions o{false};
+  o.observe = true, o.previous_temperature = &before, o.dt = dt;
+  compute_bond_loads(m.particles, m.bonds, o);
+  expect_observations_match(m, before, dt);
+}
+
 TEST(BondKernel, ObservationsMatchTheReferencePasses) {
-  const double dt = 1e-4;
   TemperatureField before;
   before.set_uniform(6.75);
   for (std::size_t n : {5u, 13u, 203u, 0u}) {  // 0: all bonds
@@ -205,11 +212,8 @@ TEST(BondKernel, ObservationsMatchTheReferencePasses) {
     if (n > 0) truncate_bonds(m.bonds, n);
     test::give_velocities(m.particles, 0.1, 23);
     m.particles.temperature.set_uniform(7.0);
-    BondKernelOptions o{false};
-    o.observe = true, o.previous_temperature = &before, o.dt = dt;
-    compute_bond_loads(m.particles, m.bonds, o);
     SCOPED_TRACE(n);
-    expect_observations_match(m, before, dt);
+    observe_and_check(m, before, 1e-4);
   }
 }
 
@@ -228,18 +232,14 @@ TEST(BondKernel, PerParticleTemperaturesMatchTheBeamLaw) {
 }
 
 TEST(BondKernel, PerParticleObservationsMatchTheReferencePasses) {
-  const double dt = 1e-4;
   for (bool uniform_before : {false, true}) {
     Model m = deformed_cube();
     test::give_velocities(m.particles, 0.1, 23);
     TemperatureField before = random_field(m.particles.size(), 5);
     if (uniform_before) before.set_uniform(-4.0);
     m.particles.temperature = random_field(m.particles.size(), 7);
-    BondKernelOptions o{false};
-    o.observe = true, o.previous_temperature = &before, o.dt = dt;
-    compute_bond_loads(m.particles, m.bonds, o);
     SCOPED_TRACE(uniform_before);
-    expect_observations_match(m, before, dt);
+    observe_and_check(m, before, 1e-4);
   }
 }
 
