@@ -12,8 +12,8 @@
 
 #include <fmt/format.h>
 
-#include "cobeam/core/error.hpp"
 #include "cobeam/core/atomic_file.hpp"
+#include "cobeam/core/error.hpp"
 
 namespace cobeam {
 namespace {
@@ -83,7 +83,8 @@ std::vector<std::size_t> cluster(const std::vector<RemovedParticle>& removed, co
   cells.reserve(eligible.size());
   for (std::size_t k = 0; k < eligible.size(); ++k) {
     const Vec3 c = ((removed[eligible[k]].position - origin) / link).array().floor().matrix();
-    cells.push_back({{static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()), static_cast<std::int64_t>(c.z())}, k});
+    cells.push_back(
+        {{static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()), static_cast<std::int64_t>(c.z())}, k});
   }
   std::sort(cells.begin(), cells.end());
   DisjointSets sets(eligible.size());
@@ -123,7 +124,9 @@ std::vector<std::pair<double, double>> median_curve(const std::vector<RemovedPar
       matrix.push_back(i);
   if (matrix.empty() || samples == 0) return {};
   // First and last by step (the input order breaks ties).
-  auto by_step = [&](std::size_t a, std::size_t b) { return std::pair(removed[a].step, a) < std::pair(removed[b].step, b); };
+  auto by_step = [&](std::size_t a, std::size_t b) {
+    return std::pair(removed[a].step, a) < std::pair(removed[b].step, b);
+  };
   const std::size_t first = *std::min_element(matrix.begin(), matrix.end(), by_step);
   const std::size_t last = *std::max_element(matrix.begin(), matrix.end(), by_step);
   const double t0 = removed[first].temperature_change, t1 = removed[last].temperature_change;
@@ -139,7 +142,8 @@ std::vector<std::pair<double, double>> median_curve(const std::vector<RemovedPar
   std::vector<double> prefix;
   for (int k = 0; k < n; ++k) {
     const double t = n == 1 || k == n - 1 ? t1 : t0 + (t1 - t0) * k / (n - 1);
-    const auto end = std::upper_bound(keyed.begin(), keyed.end(), std::pair(sign * t, std::numeric_limits<double>::infinity()));
+    const auto end =
+        std::upper_bound(keyed.begin(), keyed.end(), std::pair(sign * t, std::numeric_limits<double>::infinity()));
     if (end == keyed.begin()) continue;
     prefix.clear();
     for (auto it = keyed.begin(); it != end; ++it) prefix.push_back(it->second);
@@ -304,8 +308,8 @@ void write_removals_csv(const std::filesystem::path& path, const std::vector<Rem
       "interface_distance_diameters,polar_angle_rad,branch\n";
   for (std::size_t i = 0; i < n; ++i) {
     const RemovedParticle& p = removed[i];
-    text += fmt::format("{},{:.10g},{:.10g},{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.step,
-                        p.time, p.temperature_change, p.id, static_cast<int>(p.phase), p.orphan ? 1 : 0,
+    text += fmt::format("{},{:.10g},{:.10g},{},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{}\n",
+                        p.step, p.time, p.temperature_change, p.id, static_cast<int>(p.phase), p.orphan ? 1 : 0,
                         p.position.x(), p.position.y(), p.position.z(), p.stress, a.radial_distance[i],
                         a.interface_distance[i], a.polar_angle[i], a.branch[i]);
   }

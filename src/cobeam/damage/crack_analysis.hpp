@@ -31,8 +31,8 @@ struct RemovedParticle {
   double temperature_change;  // K at removal
   Vec3 position;              // m, at removal
   std::uint8_t phase;
-  double stress;              // Pa, the criterion's measure at removal (0 for a particle removed because it lost all bonds)
-  bool orphan;                // removed because its last bond went, not by the criterion
+  double stress;  // Pa, the criterion's measure at removal (0 for a particle removed because it lost all bonds)
+  bool orphan;    // removed because its last bond went, not by the criterion
 };
 
 // The inclusion's axis: a point on it, unit direction, radius (m).
@@ -50,9 +50,11 @@ struct CrackBranch {
 };
 
 struct CrackAnalysisOptions {
-  double mean_diameter;                      // m
-  double link_diameters = 1.5;               // two removed particles belong to one cluster if their centres are closer than this x mean_diameter
-  double interface_zone_diameters = 2.0;     // particles closer than this to the interface (|r - R|) are the interface zone, left out of branch clustering
+  double mean_diameter;  // m
+  double link_diameters =
+      1.5;  // two removed particles belong to one cluster if their centres are closer than this x mean_diameter
+  double interface_zone_diameters = 2.0;     // particles closer than this to the interface (|r - R|) are the interface
+                                             // zone, left out of branch clustering
   double min_branch_extent_diameters = 2.0;  // a cluster is a radial branch if outer - inner >= this x mean_diameter
   std::uint8_t matrix_phase = 0;
 };

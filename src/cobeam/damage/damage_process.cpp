@@ -3,9 +3,6 @@
 #include <algorithm>
 
 #include "cobeam/core/log.hpp"
-#include "cobeam/core/parallel.hpp"
-#include "cobeam/damage/bond_failure.hpp"
-#include "cobeam/damage/particle_removal.hpp"
 #include "cobeam/damage/phase_connectivity.hpp"
 #include "cobeam/physics/bond_energy.hpp"
 #include "cobeam/physics/spring_kernel.hpp"
@@ -13,9 +10,7 @@
 namespace cobeam {
 
 DamageProcess::DamageProcess(Model& model, const DamageSettings& settings, StressVolume volume, EnergyLedger& ledger)
-    : model_(model), settings_(settings), ledger_(ledger) {
-  if (settings_.removal.enabled) packing_fraction_ = particle_packing_fraction(model_, volume);
-  if (settings_.rankine.enabled) strength_ = rankine_strengths(model_, settings_.rankine);
+    : model_(model), settings_(settings), ledger_(ledger), criteria_(make_damage_criteria(settings, model, volume)) {
   for (double m : model_.particles.mass) total_mass_ += m;
   spring_break_temperature_.assign(model_.springs.size(), std::numeric_limits<double>::quiet_NaN());
 }
@@ -27,8 +22,8 @@ bool DamageProcess::has_intact_bond(std::uint32_t q) const {
   return intact;
 }
 
-void DamageProcess::remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress,
-                                    bool orphan) {
+void DamageProcess::remove_with_bonds(std::uint32_t q, std::int64_t step, double time, double temperature,
+                                      double stress, bool orphan) {
   Particles& p = model_.particles;
   Bonds& b = model_.bonds;
   const Incidence& inc = model_.incidence;
@@ -66,99 +61,89 @@ void DamageProcess::remove_orphans(std::vector<std::uint32_t>& candidates, std::
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   for (std::uint32_t q : candidates)
-    if (p.alive[q] && !has_intact_bond(q)) remove_particle(q, step, time, temperature, 0.0, true);
+    if (p.alive[q] && !has_intact_bond(q)) remove_with_bonds(q, step, time, temperature, 0.0, true);
   candidates.clear();
+}
+
+void DamageProcess::break_beam(std::size_t k) {
+  Particles& p = model_.particles;
+  Bonds& b = model_.bonds;
+  ledger_.breakage_energy += bond_energy(p, b, model_.springs, k);
+  if (settings_.removal.enabled) {  // RDEF, after this, reads the stresses without this bond
+    p.virial[b.i[k]] -= b.virial[k];
+    p.virial[b.j[k]] -= b.virial[k];
+  }
+  b.broken[k] = 1;
+  b.force_on_i[k].setZero();
+  b.moment_on_i[k].setZero();
+  b.moment_on_j[k].setZero();
+  ++broken_bonds_;
+  candidates_.push_back(b.i[k]);
+  candidates_.push_back(b.j[k]);
+  if (!first_matrix_failure_ && p.phase[b.i[k]] == 0 && p.phase[b.j[k]] == 0) first_matrix_failure_ = temperature_;
+}
+
+void DamageProcess::remove_particle(std::uint32_t q, double stress) {
+  const Bonds& b = model_.bonds;
+  model_.incidence.for_each(q,
+                            [&](std::uint32_t k, bool is_i_end) { candidates_.push_back(is_i_end ? b.j[k] : b.i[k]); });
+  remove_with_bonds(q, step_, time_, temperature_, stress, false);
 }
 
 bool DamageProcess::after_loads(std::int64_t step, double time, double temperature) {
   temperature_ = temperature;
-  Particles& p = model_.particles;
+  step_ = step;
+  time_ = time;
+  candidates_.clear();
   Bonds& b = model_.bonds;
-  const Incidence& inc = model_.incidence;
-  std::vector<std::uint32_t> candidates;  // particles that may have lost their last bond
   bool changed = false;
 
   // DDZM springs: the spring kernel has already advanced them; look at what it broke.
   InterfaceSprings& springs = model_.springs;
-  if (!springs.empty()) {
-    for (std::size_t q = 0; q < springs.size(); ++q) {
-      if (springs.step_broke.size() == springs.size() && springs.step_broke[q]) {
-        spring_break_temperature_[q] = temperature;
-        candidates.push_back(b.i[springs.bond[q]]);
-        candidates.push_back(b.j[springs.bond[q]]);
-      }
-      if (!first_spring_damage_ && springs.state[q].damage > 0) first_spring_damage_ = temperature;
+  for (std::size_t q = 0; q < springs.size(); ++q) {
+    if (springs.step_broke.size() == springs.size() && springs.step_broke[q]) {
+      spring_break_temperature_[q] = temperature;
+      candidates_.push_back(b.i[springs.bond[q]]);
+      candidates_.push_back(b.j[springs.bond[q]]);
     }
+    if (!first_spring_damage_ && springs.state[q].damage > 0) first_spring_damage_ = temperature;
   }
 
-  if (settings_.rankine.enabled && step % settings_.rankine.check_every == 0) {
-    const auto n = static_cast<std::ptrdiff_t>(b.size());
-    failing_.assign(b.size(), 0);
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-    for (std::ptrdiff_t k = 0; k < n; ++k)
-      if (!b.broken[k] && strength_[k] < std::numeric_limits<double>::infinity())
-        failing_[k] = peak_fibre_stress(p, b, static_cast<std::size_t>(k)) > strength_[k];
-    for (std::size_t k = 0; k < b.size(); ++k) {
-      if (!failing_[k]) continue;
-      ledger_.breakage_energy += bond_energy(p, b, springs, k);
-      if (settings_.removal.enabled) {  // RDEF below reads the stresses without this bond
-        p.virial[b.i[k]] -= b.virial[k];
-        p.virial[b.j[k]] -= b.virial[k];
-      }
-      b.broken[k] = 1;
-      b.force_on_i[k].setZero();
-      b.moment_on_i[k].setZero();
-      b.moment_on_j[k].setZero();
-      ++broken_bonds_;
-      changed = true;
-      candidates.push_back(b.i[k]);
-      candidates.push_back(b.j[k]);
-      if (!first_matrix_failure_ && p.phase[b.i[k]] == 0 && p.phase[b.j[k]] == 0) first_matrix_failure_ = temperature;
-    }
-  }
+  for (const auto& criterion : criteria_) changed = criterion->apply(step, *this) || changed;
 
-  if (settings_.removal.enabled && step % settings_.removal.check_every == 0) {
-    particle_stress_measure(model_, packing_fraction_, settings_.removal.measure, measure_);
-    std::vector<std::uint32_t> over;  // all removed together, from the same loads
-    for (std::uint32_t q = 0; q < p.size(); ++q)
-      if (p.alive[q] && measure_[q] > settings_.removal.limit) over.push_back(q);
-    for (std::uint32_t q : over) {
-      inc.for_each(q, [&](std::uint32_t k, bool is_i_end) { candidates.push_back(is_i_end ? b.j[k] : b.i[k]); });
-      remove_particle(q, step, time, temperature, measure_[q], false);
-    }
-    changed = changed || !over.empty();
-  }
-
-  if (!candidates.empty()) {
+  if (!candidates_.empty()) {
     const std::size_t before = removals_.size();
-    remove_orphans(candidates, step, time, temperature);
+    remove_orphans(candidates_, step, time, temperature);
     changed = changed || removals_.size() > before;
   }
-  if (!springs.empty() && (!separation_ || !full_debond_)) {
-    const SpringCounts c = count_springs(b, springs);
-    if (!separation_ && static_cast<double>(c.broken) >= 0.99 * static_cast<double>(c.total) &&
-        c.broken > broken_at_last_separation_check_) {
-      broken_at_last_separation_check_ = c.broken;
-      if (phases_separated(model_)) {
-        separation_ = temperature;
-        separation_step_ = step;
-        log::info("step {}: the inclusions are no longer bonded to the matrix (dT = {:.6g} K, {} of {} springs broken)",
-                  step, temperature, c.broken, c.total);
-      }
-    }
-    if (!full_debond_) {
-      for (std::size_t f = 0; f < debond_fractions.size(); ++f)
-        if (!debond_temperatures_[f] &&
-            static_cast<double>(c.broken) >= debond_fractions[f] * static_cast<double>(c.total))
-          debond_temperatures_[f] = temperature;
-      if (c.broken == c.total) {
-        full_debond_ = temperature;
-        full_debond_step_ = step;
-        log::info("step {}: every interface spring is broken (dT = {:.6g} K)", step, temperature);
-      }
+  if (!springs.empty() && (!separation_ || !full_debond_)) track_springs(temperature);
+  return changed;
+}
+
+// The interface's milestones: the broken fractions, every spring broken, the phases separated.
+void DamageProcess::track_springs(double temperature) {
+  const SpringCounts c = count_springs(model_.bonds, model_.springs);
+  if (!separation_ && static_cast<double>(c.broken) >= 0.99 * static_cast<double>(c.total) &&
+      c.broken > broken_at_last_separation_check_) {
+    broken_at_last_separation_check_ = c.broken;
+    if (phases_separated(model_)) {
+      separation_ = temperature;
+      separation_step_ = step_;
+      log::info("step {}: the inclusions are no longer bonded to the matrix (dT = {:.6g} K, {} of {} springs broken)",
+                step_, temperature, c.broken, c.total);
     }
   }
-  return changed;
+  if (!full_debond_) {
+    for (std::size_t f = 0; f < debond_fractions.size(); ++f)
+      if (!debond_temperatures_[f] &&
+          static_cast<double>(c.broken) >= debond_fractions[f] * static_cast<double>(c.total))
+        debond_temperatures_[f] = temperature;
+    if (c.broken == c.total) {
+      full_debond_ = temperature;
+      full_debond_step_ = step_;
+      log::info("step {}: every interface spring is broken (dT = {:.6g} K)", step_, temperature);
+    }
+  }
 }
 
 DamageCounts DamageProcess::counts() const {

@@ -8,10 +8,12 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "cobeam/damage/crack_analysis.hpp"
+#include "cobeam/damage/damage_criterion.hpp"
 #include "cobeam/damage/damage_settings.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/model/model.hpp"
@@ -20,19 +22,25 @@
 namespace cobeam {
 
 struct DamageCounts {
-  std::size_t removed_particles = 0;   // criterion + orphans
+  std::size_t removed_particles = 0;  // criterion + orphans
   std::size_t orphan_particles = 0;
   double removed_mass_fraction = 0;
-  std::size_t broken_bonds = 0;        // beams deleted by Rankine (not by removals)
+  std::size_t broken_bonds = 0;  // beams deleted by Rankine (not by removals)
   std::size_t springs_total = 0, springs_damaged = 0, springs_broken = 0;
 };
 
-class DamageProcess {
+class DamageProcess final : public DamageActions {
  public:
   DamageProcess(Model& model, const DamageSettings& settings, StressVolume volume, EnergyLedger& ledger);
 
-  /// Runs the criteria due at this step on the current loads. Returns true if bonds were deleted.
+  /// Runs the criteria due at this step on the current loads (damage/damage_criteria.cpp, in their
+  /// order), then removes the orphans. Returns true if bonds were deleted.
   bool after_loads(std::int64_t step, double time, double temperature_change);
+
+  // DamageActions, for the criteria during after_loads.
+  const Model& model() const override { return model_; }
+  void break_beam(std::size_t k) override;
+  void remove_particle(std::uint32_t q, double stress) override;
 
   DamageCounts counts() const;
   const std::vector<RemovedParticle>& removals() const { return removals_; }
@@ -54,17 +62,21 @@ class DamageProcess {
   const std::vector<double>& spring_break_temperatures() const { return spring_break_temperature_; }
 
  private:
-  void remove_particle(std::uint32_t q, std::int64_t step, double time, double temperature, double stress, bool orphan);
+  void remove_with_bonds(std::uint32_t q, std::int64_t step, double time, double temperature, double stress,
+                         bool orphan);
+  void track_springs(double temperature);
   void remove_orphans(std::vector<std::uint32_t>& candidates, std::int64_t step, double time, double temperature);
   bool has_intact_bond(std::uint32_t q) const;
 
   Model& model_;
   DamageSettings settings_;
   EnergyLedger& ledger_;
-  std::vector<double> packing_fraction_;  // per particle, for Omega_i
-  std::vector<double> strength_;          // Rankine, per bond
-  std::vector<double> measure_;           // scratch
-  std::vector<std::uint8_t> failing_;     // scratch, per bond
+  std::vector<std::unique_ptr<DamageCriterion>> criteria_;
+  // The call of after_loads in progress, for the actions: its step, time and the particles that
+  // may have lost their last bond.
+  std::int64_t step_ = 0;
+  double time_ = 0;
+  std::vector<std::uint32_t> candidates_;
   std::vector<RemovedParticle> removals_;
   double total_mass_ = 0, removed_mass_ = 0;
   std::size_t broken_bonds_ = 0, orphans_ = 0;

@@ -17,7 +17,7 @@ enum class StressMeasure { first_invariant, mean };
 struct ParticleRemovalSettings {
   bool enabled = false;
   StressMeasure measure = StressMeasure::first_invariant;
-  double limit = 0;         // Pa
+  double limit = 0;              // Pa
   std::int64_t check_every = 1;  // steps
 };
 
@@ -36,11 +36,12 @@ struct InterfaceSpringSettings {
   std::optional<double> stiffness;         // K0, N/m; empty: k_n of the beam it replaces
   std::optional<double> critical_opening;  // u_c, m (or from strength)
   std::optional<double> strength;          // sigma_G, Pa: u_c = sigma_G A_s / K0
-  std::optional<double> fracture_energy;   // G_c, J/m^2, with strength: u_c = G_c/(2.5 sigma_G), K0 = 2.5 sigma_G^2 A_s/G_c
+  std::optional<double>
+      fracture_energy;  // G_c, J/m^2, with strength: u_c = G_c/(2.5 sigma_G), K0 = 2.5 sigma_G^2 A_s/G_c
   enum class Area { automatic, beam, given } area = Area::automatic;  // A_s per spring
-  double area_value = 0;                   // m^2, when given
-  double decay_ratio = 1;                  // u_d / u_c
-  double break_ratio = 15;                 // u_break / u_c
+  double area_value = 0;                                              // m^2, when given
+  double decay_ratio = 1;                                             // u_d / u_c
+  double break_ratio = 15;                                            // u_break / u_c
   InterfaceShear shear = InterfaceShear::degraded;
 };
 

@@ -25,10 +25,11 @@ double inclusion_surface(const Inclusion& inc, const Box& box) {
       if (inside) return 2.0 * pi * s.radius * (box.hi[a] - box.lo[a]);
     }
   }
-  throw UserError(fmt::format("damage.interface.area = \"auto\" needs the surface of inclusion '{}' inside the box, "
-                              "known only for a box-aligned cylinder or a sphere lying inside the box; give "
-                              "damage.interface.area (m^2 per spring) or \"beam\"",
-                              inc.name));
+  throw UserError(
+      fmt::format("damage.interface.area = \"auto\" needs the surface of inclusion '{}' inside the box, "
+                  "known only for a box-aligned cylinder or a sphere lying inside the box; give "
+                  "damage.interface.area (m^2 per spring) or \"beam\"",
+                  inc.name));
 }
 
 }  // namespace
@@ -70,7 +71,8 @@ InterfaceSetupReport make_interface_springs(Model& m, const InterfaceSpringSetti
       uc = *s.strength * area / k0;
     }
     // k_t / k_n of the beam: (12 E I / L0^3) / (E A / L0) = 6 (2 E I / L0) / (L0^2 k_n).
-    const double shear_ratio = 6.0 * b.bending_stiffness[k] / (b.rest_length[k] * b.rest_length[k] * b.axial_stiffness[k]);
+    const double shear_ratio =
+        6.0 * b.bending_stiffness[k] / (b.rest_length[k] * b.rest_length[k] * b.axial_stiffness[k]);
     SpringParameters q{k0, s.shear == InterfaceShear::none ? 0.0 : k0 * shear_ratio, uc, s.decay_ratio * uc,
                        s.break_ratio * uc};
     springs.parameters.push_back(q);

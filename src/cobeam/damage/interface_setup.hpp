@@ -20,13 +20,13 @@ namespace cobeam {
 
 struct InterfaceSetupReport {
   std::size_t springs = 0;
-  double interface_area = 0;       // m^2, the shapes' surface inside the box (area "auto"), else 0
-  double mean_area = 0;            // m^2, mean A_s
-  double mean_stiffness = 0;       // N/m, mean K0
+  double interface_area = 0;         // m^2, the shapes' surface inside the box (area "auto"), else 0
+  double mean_area = 0;              // m^2, mean A_s
+  double mean_stiffness = 0;         // N/m, mean K0
   double mean_critical_opening = 0;  // m, mean u_c
-  double mean_peak_force = 0;      // N, mean K0 u_c
-  double total_fracture_work = 0;  // J, sum over springs of the work to break by pure opening
-  std::string area_source;         // "auto", "beam" or "given"
+  double mean_peak_force = 0;        // N, mean K0 u_c
+  double total_fracture_work = 0;    // J, sum over springs of the work to break by pure opening
+  std::string area_source;           // "auto", "beam" or "given"
 };
 
 /// Throws UserError when the area is "auto" but an inclusion's surface in the box cannot be
