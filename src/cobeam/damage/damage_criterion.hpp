@@ -8,10 +8,13 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
+#include "cobeam/core/case_schema.hpp"
 #include "cobeam/damage/damage_settings.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
+#include "cobeam/model/material.hpp"
 #include "cobeam/model/model.hpp"
 
 namespace cobeam {
@@ -41,7 +44,20 @@ class DamageCriterion {
 using DamageCriterionMaker =
     std::function<std::unique_ptr<DamageCriterion>(const DamageSettings&, const Model&, StressVolume)>;
 
-/// The criteria the case enables, in the order the hook applies them.
+/// One criterion as a case file knows it: its table (present = on), its keys, how they are read
+/// into its part of DamageSettings (`materials` in phase order, for keys that name them), and its
+/// maker.
+struct DamageCriterionEntry {
+  std::string table;  // e.g. "damage.rankine"
+  std::function<void(config::Schema&)> declare_keys;
+  std::function<void(const config::Config&, const std::vector<Material>&, DamageSettings&, config::Problems&)> read;
+  DamageCriterionMaker make;
+};
+
+/// Every criterion, in the order the hook applies them.
+const std::vector<DamageCriterionEntry>& damage_criteria();
+
+/// The criteria the case enables, in that order.
 std::vector<std::unique_ptr<DamageCriterion>> make_damage_criteria(const DamageSettings& settings, const Model& model,
                                                                    StressVolume volume);
 

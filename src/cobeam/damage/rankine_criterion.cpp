@@ -2,6 +2,9 @@
 // tensile fibre stress passes the strength of its type breaks, alone (damage/bond_failure.hpp).
 // The stresses are computed in parallel, the deletions made serially in bond order.
 #include <limits>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/damage/bond_failure.hpp"
@@ -40,13 +43,56 @@ class RankineCriterion final : public DamageCriterion {
   std::vector<std::uint8_t> failing_;  // scratch, per bond
 };
 
+void declare_keys(config::Schema& s) {
+  using namespace config;
+  s.add(table("damage.rankine",
+              "Rankine bond failure: a beam breaks alone when its peak tensile fibre stress exceeds "
+              "the strength of its bond type; present = on"));
+  s.add(real("damage.rankine.strength.*", "Pa",
+             "Strength of the beams inside the material of this name, or of those between phases (key "
+             "\"interface\"); a bond type without a strength does not fail")
+            .optional()
+            .positive());
+  s.add(integer("damage.rankine.check_every", "steps", "Steps between checks").default_value(1).min(1));
+}
+
+void read_keys(const config::Config& c, const std::vector<Material>& materials, DamageSettings& d,
+               config::Problems& problems) {
+  d.rankine.enabled = true;
+  d.rankine.check_every = c.integer("damage.rankine.check_every");
+  d.rankine.strength_within.assign(materials.size(), std::nullopt);
+  for (const std::string& name : c.names("damage.rankine.strength")) {
+    const std::string key = "damage.rankine.strength." + name;
+    if (name == "interface") {
+      d.rankine.strength_between = c.real(key);
+      continue;
+    }
+    bool found = false;
+    for (std::size_t m = 0; m < materials.size(); ++m)
+      if (materials[m].name == name) {
+        d.rankine.strength_within[m] = c.real(key);
+        found = true;
+      }
+    if (!found) {
+      std::string known = "\"interface\"";
+      for (const Material& m : materials) known += ", \"" + m.name + "\"";
+      problems.add(c.where(key), key,
+                   fmt::format("no phase uses a material named '{}' (expected one of {})", name, known));
+    }
+  }
+  if (c.names("damage.rankine.strength").empty())
+    problems.add(c.where("damage.rankine"), "damage.rankine.strength",
+                 "Rankine failure needs at least one strength (damage.rankine.strength.MATERIAL or .interface)");
+}
+
 }  // namespace
 
-DamageCriterionMaker rankine_criterion() {
-  return [](const DamageSettings& s, const Model& model, StressVolume) -> std::unique_ptr<DamageCriterion> {
-    if (!s.rankine.enabled) return nullptr;
-    return std::make_unique<RankineCriterion>(s.rankine, model);
-  };
+DamageCriterionEntry rankine_criterion() {
+  return {"damage.rankine", declare_keys, read_keys,
+          [](const DamageSettings& s, const Model& model, StressVolume) -> std::unique_ptr<DamageCriterion> {
+            if (!s.rankine.enabled) return nullptr;
+            return std::make_unique<RankineCriterion>(s.rankine, model);
+          }};
 }
 
 }  // namespace cobeam

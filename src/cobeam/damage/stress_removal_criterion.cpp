@@ -1,5 +1,6 @@
 // RDEF as a damage criterion: every check_every steps, every live particle whose stress measure
 // passes the limit is removed with its bonds, all from the same loads (damage/particle_removal.hpp).
+#include "cobeam/core/case_values.hpp"
 #include "cobeam/damage/damage_criterion.hpp"
 #include "cobeam/damage/particle_removal.hpp"
 
@@ -28,13 +29,34 @@ class StressRemovalCriterion final : public DamageCriterion {
   std::vector<double> measure_;           // scratch
 };
 
+void declare_keys(config::Schema& s) {
+  using namespace config;
+  s.add(table("damage.removal",
+              "RDEF (paper section 4.3): a live particle whose stress measure exceeds the limit is "
+              "removed with all its bonds; present = on"));
+  s.add(choice("damage.removal.measure", {"trace", "mean"},
+               "trace = tr(sigma), what the paper calls hydrostatic stress; mean = tr(sigma)/3")
+            .default_value("trace"));
+  s.add(real("damage.removal.limit", "Pa", "Stress limit (the paper: 200e6 on the trace)").required().positive());
+  s.add(integer("damage.removal.check_every", "steps", "Steps between checks").default_value(1).min(1));
+}
+
+void read_keys(const config::Config& c, const std::vector<Material>&, DamageSettings& d, config::Problems&) {
+  d.removal.enabled = true;
+  d.removal.measure = choose<StressMeasure>(c, "damage.removal.measure",
+                                            {{"trace", StressMeasure::first_invariant}, {"mean", StressMeasure::mean}});
+  d.removal.limit = c.real("damage.removal.limit");
+  d.removal.check_every = c.integer("damage.removal.check_every");
+}
+
 }  // namespace
 
-DamageCriterionMaker stress_removal_criterion() {
-  return [](const DamageSettings& s, const Model& model, StressVolume volume) -> std::unique_ptr<DamageCriterion> {
-    if (!s.removal.enabled) return nullptr;
-    return std::make_unique<StressRemovalCriterion>(s.removal, model, volume);
-  };
+DamageCriterionEntry stress_removal_criterion() {
+  return {"damage.removal", declare_keys, read_keys,
+          [](const DamageSettings& s, const Model& model, StressVolume volume) -> std::unique_ptr<DamageCriterion> {
+            if (!s.removal.enabled) return nullptr;
+            return std::make_unique<StressRemovalCriterion>(s.removal, model, volume);
+          }};
 }
 
 }  // namespace cobeam

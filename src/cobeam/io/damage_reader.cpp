@@ -1,6 +1,7 @@
 #include "cobeam/io/damage_reader.hpp"
 
 #include "cobeam/core/case_values.hpp"
+#include "cobeam/damage/damage_criterion.hpp"
 
 #include <fmt/format.h>
 
@@ -9,23 +10,7 @@ namespace cobeam::io {
 using namespace config;
 
 void add_damage_keys(Schema& s) {
-  s.add(table("damage.removal",
-              "RDEF (paper section 4.3): a live particle whose stress measure exceeds the limit is "
-              "removed with all its bonds; present = on"));
-  s.add(choice("damage.removal.measure", {"trace", "mean"},
-               "trace = tr(sigma), what the paper calls hydrostatic stress; mean = tr(sigma)/3")
-            .default_value("trace"));
-  s.add(real("damage.removal.limit", "Pa", "Stress limit (the paper: 200e6 on the trace)").required().positive());
-  s.add(integer("damage.removal.check_every", "steps", "Steps between checks").default_value(1).min(1));
-  s.add(table("damage.rankine",
-              "Rankine bond failure: a beam breaks alone when its peak tensile fibre stress exceeds "
-              "the strength of its bond type; present = on"));
-  s.add(real("damage.rankine.strength.*", "Pa",
-             "Strength of the beams inside the material of this name, or of those between phases (key "
-             "\"interface\"); a bond type without a strength does not fail")
-            .optional()
-            .positive());
-  s.add(integer("damage.rankine.check_every", "steps", "Steps between checks").default_value(1).min(1));
+  for (const DamageCriterionEntry& criterion : damage_criteria()) criterion.declare_keys(s);
   s.add(table("damage.interface",
               "DDZM (paper eq. 10): every bond joining two phases is a damaging normal spring; "
               "present = on"));
@@ -58,40 +43,8 @@ void add_damage_keys(Schema& s) {
 
 DamageSettings read_damage(const Config& c, const std::vector<Material>& materials, Problems& problems) {
   DamageSettings d;
-  if (c.has("damage.removal")) {
-    d.removal.enabled = true;
-    d.removal.measure = choose<StressMeasure>(
-        c, "damage.removal.measure", {{"trace", StressMeasure::first_invariant}, {"mean", StressMeasure::mean}});
-    d.removal.limit = c.real("damage.removal.limit");
-    d.removal.check_every = c.integer("damage.removal.check_every");
-  }
-  if (c.has("damage.rankine")) {
-    d.rankine.enabled = true;
-    d.rankine.check_every = c.integer("damage.rankine.check_every");
-    d.rankine.strength_within.assign(materials.size(), std::nullopt);
-    for (const std::string& name : c.names("damage.rankine.strength")) {
-      const std::string key = "damage.rankine.strength." + name;
-      if (name == "interface") {
-        d.rankine.strength_between = c.real(key);
-        continue;
-      }
-      bool found = false;
-      for (std::size_t m = 0; m < materials.size(); ++m)
-        if (materials[m].name == name) {
-          d.rankine.strength_within[m] = c.real(key);
-          found = true;
-        }
-      if (!found) {
-        std::string known = "\"interface\"";
-        for (const Material& m : materials) known += ", \"" + m.name + "\"";
-        problems.add(c.where(key), key,
-                     fmt::format("no phase uses a material named '{}' (expected one of {})", name, known));
-      }
-    }
-    if (c.names("damage.rankine.strength").empty())
-      problems.add(c.where("damage.rankine"), "damage.rankine.strength",
-                   "Rankine failure needs at least one strength (damage.rankine.strength.MATERIAL or .interface)");
-  }
+  for (const DamageCriterionEntry& criterion : damage_criteria())
+    if (c.has(criterion.table)) criterion.read(c, materials, d, problems);
   if (c.has("damage.interface")) {
     InterfaceSpringSettings& s = d.interface;
     s.enabled = true;

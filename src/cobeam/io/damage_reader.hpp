@@ -1,6 +1,7 @@
 #pragma once
-// The [damage] section of a run case: its keys (added to the run schema) and their translation
-// into DamageSettings, with the cross-field checks.
+// The [damage] section of a run case: the interface springs' keys and those of every damage
+// criterion (each declared in the criterion's own file, damage/damage_criteria.cpp), and their
+// translation into DamageSettings, with the cross-field checks.
 #include <vector>
 
 #include "cobeam/damage/damage_settings.hpp"
