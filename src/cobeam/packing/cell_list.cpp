@@ -7,8 +7,7 @@
 
 namespace cobeam {
 
-CellList::CellList(const std::vector<Vec3>& points, const Box& box, double reach)
-    : lo_(box.lo), cell_size_(reach) {
+CellList::CellList(const std::vector<Vec3>& points, const Box& box, double reach) : lo_(box.lo), cell_size_(reach) {
   COBEAM_VERIFY(reach > 0, "reach " << reach);
   const Vec3 size = box.size();
   // Cells are at least `reach` wide; at most 1024 per axis. The last cell of an axis absorbs the

@@ -54,7 +54,7 @@ Component<PackingSourcePtr> force_biased_source_component() {
                   .min(0));
       },
       [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
-        const PackingCommon common = read_packing_common(c, problems);
+        const PackingCommon common = read_packing_common(c);
         FbSettings fb;
         read_radius_keys(c, table + ".fb", fb);
         fb.initial_outer_fraction = c.real(table + ".fb.initial_outer_fraction");

@@ -26,8 +26,8 @@ Component<PackingSourcePtr> jittered_source_component() {
                       .default_value(0.05)
                       .range(0.0, 0.25));
           },
-          [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
-            return std::make_shared<JitteredSource>(read_packing_common(c, problems), c.real(table + ".jitter"));
+          [](const config::Config& c, const std::string& table, config::Problems&) -> PackingSourcePtr {
+            return std::make_shared<JitteredSource>(read_packing_common(c), c.real(table + ".jitter"));
           }};
 }
 

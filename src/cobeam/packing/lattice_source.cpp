@@ -23,10 +23,10 @@ Component<PackingSourcePtr> lattice_source_component() {
             s.add(config::choice(table + ".lattice", {"fcc", "simple_cubic"}, "Lattice of packing.source = \"lattice\"")
                       .default_value("fcc"));
           },
-          [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
+          [](const config::Config& c, const std::string& table, config::Problems&) -> PackingSourcePtr {
             const LatticeKind kind = choose<LatticeKind>(
                 c, table + ".lattice", {{"fcc", LatticeKind::fcc}, {"simple_cubic", LatticeKind::simple_cubic}});
-            return std::make_shared<LatticeSource>(read_packing_common(c, problems), kind);
+            return std::make_shared<LatticeSource>(read_packing_common(c), kind);
           }};
 }
 

@@ -56,8 +56,8 @@ Component<PackingSourcePtr> lubachevsky_stillinger_source_component() {
                       .default_value(1e9)
                       .positive());
           },
-          [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
-            const PackingCommon common = read_packing_common(c, problems);
+          [](const config::Config& c, const std::string& table, config::Problems&) -> PackingSourcePtr {
+            const PackingCommon common = read_packing_common(c);
             LsSettings ls;
             read_radius_keys(c, table + ".ls", ls);
             ls.growth_rate = c.real(table + ".ls.growth_rate");

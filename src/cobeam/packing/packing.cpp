@@ -25,9 +25,7 @@ double Packing::mean_radius() const {
   return std::accumulate(radius.begin(), radius.end(), 0.0) / static_cast<double>(radius.size());
 }
 
-double Packing::max_radius() const {
-  return radius.empty() ? 0 : *std::max_element(radius.begin(), radius.end());
-}
+double Packing::max_radius() const { return radius.empty() ? 0 : *std::max_element(radius.begin(), radius.end()); }
 
 Packing read_packing_text(const std::string& path) {
   std::ifstream in(path);
@@ -37,9 +35,7 @@ Packing read_packing_text(const std::string& path) {
   long long declared_count = -1;  // from an optional "# particles N" header line
   std::string line;
   int line_no = 0;
-  auto fail = [&](const std::string& what) {
-    throw UserError(fmt::format("{}:{}: {}", path, line_no, what));
-  };
+  auto fail = [&](const std::string& what) { throw UserError(fmt::format("{}:{}: {}", path, line_no, what)); };
   while (std::getline(in, line)) {
     ++line_no;
     const auto first = line.find_first_not_of(" \t\r");
@@ -115,8 +111,10 @@ Lattice lattice_sites(const Box& box, LatticeKind kind, int sites_x) {
   Eigen::Vector3i n;
   for (int a = 0; a < 3; ++a) {
     if (size[a] < 2 * lat.radius * (1 - 1e-12))
-      throw UserError(fmt::format("packing.box: the box is {:g} m along axis {}, thinner than one particle "
-                                  "(diameter {:g} m from {} sites along x)", size[a], "xyz"[a], 2 * lat.radius, sites_x));
+      throw UserError(
+          fmt::format("packing.box: the box is {:g} m along axis {}, thinner than one particle "
+                      "(diameter {:g} m from {} sites along x)",
+                      size[a], "xyz"[a], 2 * lat.radius, sites_x));
     n[a] = static_cast<int>(std::floor((size[a] - 2 * lat.radius) / h * (1 + 1e-12))) + 1;
   }
   n.x() = sites_x;

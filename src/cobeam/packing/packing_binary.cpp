@@ -61,14 +61,16 @@ Packing read_packing_binary(const std::string& path) {
   if (!get(in, version) || !get(in, reserved) || !get(in, n))
     throw UserError(fmt::format("{}: truncated header", path));
   if (version != kVersion)
-    throw UserError(fmt::format("{}: binary packing version {} (this cobeam reads version {})", path, version, kVersion));
+    throw UserError(
+        fmt::format("{}: binary packing version {} (this cobeam reads version {})", path, version, kVersion));
   Packing p;
   double box[6];
   for (double& b : box)
     if (!get(in, b)) throw UserError(fmt::format("{}: truncated header", path));
   p.box.lo = Vec3(box[0], box[1], box[2]);
   p.box.hi = Vec3(box[3], box[4], box[5]);
-  if (!(p.box.hi.array() > p.box.lo.array()).all()) throw UserError(fmt::format("{}: box max must exceed box min", path));
+  if (!(p.box.hi.array() > p.box.lo.array()).all())
+    throw UserError(fmt::format("{}: box max must exceed box min", path));
   if (n < 2) throw UserError(fmt::format("{}: a packing needs at least two particles", path));
   p.centre.resize(n);
   p.radius.resize(n);

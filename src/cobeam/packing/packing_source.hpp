@@ -41,7 +41,7 @@ void declare_packing_keys(config::Schema& schema);
 /// The [packing] table of a validated case.
 PackingSettings read_packing_settings(const config::Config& c, config::Problems& problems);
 /// The shared keys alone (each source reads them through this).
-PackingCommon read_packing_common(const config::Config& c, config::Problems& problems);
+PackingCommon read_packing_common(const config::Config& c);
 
 Packing make_packing(const PackingSettings& settings, std::string* provenance = nullptr);
 

@@ -35,21 +35,20 @@ void declare_packing_keys(config::Schema& s) {
             .min(0));
 }
 
-PackingCommon read_packing_common(const config::Config& c, config::Problems& problems) {
+PackingCommon read_packing_common(const config::Config& c) {
   PackingCommon out;
   const auto box = c.reals("packing.box");
   out.box.lo = Vec3(box[0], box[1], box[2]);
   out.box.hi = Vec3(box[3], box[4], box[5]);
   out.seed = static_cast<std::uint64_t>(c.integer("packing.seed"));
   out.sites_per_edge = static_cast<int>(c.integer("packing.sites_per_edge"));
-  (void)problems;
   return out;
 }
 
 PackingSettings read_packing_settings(const config::Config& c, config::Problems& problems) {
   PackingSettings s;
   s.source_name = c.string("packing.source");
-  s.common = read_packing_common(c, problems);
+  s.common = read_packing_common(c);
   if (!(s.common.box.hi.array() > s.common.box.lo.array()).all())
     problems.add(c.where("packing.box"), "packing.box", "each max must exceed its min (xmin ymin zmin xmax ymax zmax)");
   // Unlike the generators' keys (a warning, from the table), a file given with a generator is an

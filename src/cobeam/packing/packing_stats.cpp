@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Eigenvalues>
 #include <fmt/format.h>
+#include <Eigen/Eigenvalues>
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/cell_list.hpp"
@@ -32,9 +32,10 @@ double gap_tolerance_for_coordination(const Packing& p, double coordination, dou
   const auto needed = static_cast<std::size_t>(std::ceil(coordination * static_cast<double>(p.size()) / 2.0));
   if (needed == 0) return 0;
   if (gaps.size() < needed)
-    throw UserError(fmt::format("bonding.coordination = {}: even a gap tolerance of {:g} m gives only {:.3f}; "
-                                "lower the target or use a denser packing",
-                                coordination, max_gap, 2.0 * static_cast<double>(gaps.size()) / static_cast<double>(p.size())));
+    throw UserError(
+        fmt::format("bonding.coordination = {}: even a gap tolerance of {:g} m gives only {:.3f}; "
+                    "lower the target or use a denser packing",
+                    coordination, max_gap, 2.0 * static_cast<double>(gaps.size()) / static_cast<double>(p.size())));
   std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(needed - 1), gaps.end());
   return std::max(0.0, gaps[needed - 1]);
 }

@@ -15,12 +15,14 @@ constexpr double pi = 3.14159265358979323846;
 
 bool Shape::contains(const Vec3& x) const {
   switch (kind) {
-    case ShapeKind::sphere: return (x - centre).squaredNorm() <= radius * radius;
+    case ShapeKind::sphere:
+      return (x - centre).squaredNorm() <= radius * radius;
     case ShapeKind::cylinder: {
       const Vec3 d = x - centre;
       return (d - d.dot(axis) * axis).squaredNorm() <= radius * radius;
     }
-    case ShapeKind::box: return (x.array() >= box.lo.array()).all() && (x.array() <= box.hi.array()).all();
+    case ShapeKind::box:
+      return (x.array() >= box.lo.array()).all() && (x.array() <= box.hi.array()).all();
   }
   return false;
 }

@@ -13,8 +13,7 @@ void check_spread(const char* generator, RadiusDistribution distribution, double
     throw UserError(fmt::format("{}: a lognormal sigma {} must lie in [0, 1]", generator, spread));
 }
 
-std::vector<double> draw_size_factors(RadiusDistribution distribution, double spread, std::size_t n,
-                                      PackingRng& rng) {
+std::vector<double> draw_size_factors(RadiusDistribution distribution, double spread, std::size_t n, PackingRng& rng) {
   std::vector<double> a(n, 1.0);
   for (double& value : a) {
     switch (distribution) {
