@@ -1,4 +1,4 @@
-// The end-to-end FCC lattice benchmark (performance issue 6; the problem is in fcc_problem.hpp):
+// The end-to-end FCC lattice benchmark (the problem is in fcc_problem.hpp):
 // cobeam's explicit time loop on gen_lattice.py's lattice, as the peers run it. Reads
 // PREFIX.spheres (+ .info, .bonds), builds the model through Packing -> build_model (failing when
 // the bonds are not exactly the generator's), sets the velocities and spins from the file, then

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The end-to-end FCC lattice benchmark of the performance issue: cobeam's time loop on the bonded
-# FCC cube of shared/peer-bench (bench/fcc_lattice.cpp), and with --peers YADE and ESyS-Particle on
+# The end-to-end FCC lattice benchmark: cobeam's time loop on the bonded
+# FCC cube of the peer benchmark kit (bench/fcc_lattice.cpp), and with --peers YADE and ESyS-Particle on
 # the same lattices in the same invocation, one repeat of every code after another so that all see
 # the same machine load. Prints a table of medians with the ratio to the best peer and writes
 # bench/out/fcc_lattice.json: [{code, M, particles, bonds, threads, seconds_per_step,
@@ -9,10 +9,12 @@
 # Usage: bench/fcc_lattice.sh [--peers] [--sizes 40,74] [--threads 1,2] [--reps 3] [--steps N]
 #   --steps   timed steps of every cobeam run (default: 2e7 bond-steps per run, a few seconds:
 #             110 at M = 40, 17 at M = 74); the peers use run_peers.sh's own step counts.
-#   --peers   also runs /work/shared/peer-bench/run_peers.sh (M = 40 and 74 only: it has step
-#             counts for those) for the peers that are installed; it installs nothing.
-# Environment: BENCH_BUILD (default build-bench), BENCH_JOBS (build jobs, default 2), PEER_BENCH
-# (default ../shared/peer-bench), BENCH_WORK (lattices and the peers' results.jsonl, default bench/out).
+#   --peers   also runs $PEER_BENCH/run_peers.sh (M = 40 and 74 only: it has step counts for
+#             those) for the peers that are installed; it installs nothing.
+# Environment: PEER_BENCH (required: the folder of the peer benchmark kit, with gen_lattice.py,
+# which makes the lattices, and run_peers.sh; it is not part of this repository), BENCH_BUILD
+# (default build-bench), BENCH_JOBS (build jobs, default 2), BENCH_WORK (lattices and the peers'
+# results.jsonl, default bench/out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,7 +38,11 @@ IFS=, read -r -a thread_list <<<"$threads"
 [[ $reps =~ ^[1-9][0-9]*$ ]] || usage
 [ -z "$steps" ] || [[ $steps =~ ^[1-9][0-9]*$ ]] || usage
 
-peer_bench=$(cd "${PEER_BENCH:-../shared/peer-bench}" 2>/dev/null && pwd) || peer_bench=/work/shared/peer-bench
+[ -n "${PEER_BENCH:-}" ] && [ -f "$PEER_BENCH/gen_lattice.py" ] || {
+  echo "set PEER_BENCH to the folder of the peer benchmark kit (it holds gen_lattice.py and run_peers.sh)" >&2
+  exit 2
+}
+peer_bench=$(cd "$PEER_BENCH" && pwd)
 out=bench/out
 work=$(mkdir -p "${BENCH_WORK:-$out}" && cd "${BENCH_WORK:-$out}" && pwd)
 mkdir -p "$out"

@@ -1,6 +1,6 @@
 #pragma once
-// The bonded FCC benchmark problem of the performance issue, the same for cobeam and the peers
-// (shared/peer-bench/README.md): an FCC cube of M^3/2 touching spheres (R = 1 mm, nearest-neighbour
+// The bonded FCC benchmark problem, the same for cobeam and the peers (the peer benchmark kit's,
+// bench/fcc_lattice.sh): an FCC cube of M^3/2 touching spheres (R = 1 mm, nearest-neighbour
 // distance 2R), every touching pair bonded, random velocities (+-0.01 m/s per component) and spins
 // (+-10 rad/s), no damping, no gravity, dt = 1e-7 s, rho = 2500 kg/m^3, bond E = 1e9 Pa.
 // The lattice comes from gen_lattice.py's files or is built here the same way; the model goes

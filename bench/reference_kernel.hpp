@@ -1,7 +1,7 @@
 #pragma once
 // The yardstick of the kernel benchmarks: the bond pass and the gather written as plain, serial
 // per-bond (per-particle) loops, transcribed from physics/beam_bond.hpp (beam_strain, beam_load) and
-// physics/bond_kernel.cpp as they stood when the benchmark was written (issue 6). They are copies on
+// physics/bond_kernel.cpp as they stood when the benchmark was written. They are copies on
 // purpose: when the production kernel is optimised these stay, so bench/kernels reports the
 // speed-up over the same loop every time. Same inputs and outputs (the Bonds buffers) as production.
 #include "cobeam/model/bonds.hpp"

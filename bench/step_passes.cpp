@@ -9,10 +9,10 @@
 //   gather          gather_bond_loads
 //   kick | drift    the first half kick and the drift as two loops (what step() does)
 //   kick, drift     each alone
-//   kick+drift      the same arithmetic in one loop (cobeam until session 5)
+//   kick+drift      the same arithmetic in one loop (an earlier form of step())
 //   gather | kick   gather_bond_loads, then the second half kick as its own loop
 //   gather+kick     the same in one loop
-//   gather+damp     the gather with local damping (0.5) in the same loop (session 4)
+//   gather+damp     the gather with local damping (0.5) in the same loop (an earlier form)
 //   damp, damp | kick, damp+kick   the damping alone, then kick separate or in its loop (step())
 //   gather again    the gather a second time in each round, a check on the first figure
 // The loops here are copies of the integrator's, so that separate and fused can be timed in one
