@@ -217,7 +217,7 @@ void bond_loop(const Particles& p, Bonds& b, const BondKernelOptions& o, const L
     return;
   }
   const auto n_blocks = static_cast<std::ptrdiff_t>((n_bonds + block - 1) / block);
-#pragma omp parallel for schedule(static) if (static_cast <std::ptrdiff_t>(n_bonds) >= parallel_min_items())
+#pragma omp parallel for schedule(static) if (static_cast<std::ptrdiff_t>(n_bonds) >= parallel_min_items())
   for (std::ptrdiff_t blk = 0; blk < n_blocks; ++blk) {
     const std::size_t k0 = static_cast<std::size_t>(blk) * block;
     const std::size_t start = std::min(k0, n_bonds - block);  // the partial last block: shifted back

@@ -8,7 +8,6 @@
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/packing/packing_source.hpp"
-#include "cobeam/sim/run_outputs.hpp"
 
 namespace cobeam {
 namespace {
@@ -124,7 +123,6 @@ RunResults collect_results(const RunSettings& s, const RunModel& built, const Ru
   if (r.damage) r.damage->interface = built.interface;
   r.stress_volume = s.stress_volume;
   r.probes = probe_results(s, built.model);
-  r.slice = resolve_slice(s, built.model);
   r.model = model_counts(built, boundary);
   r.gauge_length = o.faces.gauge_length;
   r.static_run = std::move(o.static_run);
