@@ -13,7 +13,7 @@
 #include "cobeam/damage/particle_removal.hpp"
 #include "cobeam/measure/stress_zhou.hpp"
 #include "cobeam/packing/phase_geometry.hpp"
-#include "cobeam/physics/bond_energy.hpp"
+#include "cobeam/physics/bond_law.hpp"
 #include "cobeam/physics/spring_kernel.hpp"
 #include "cobeam/physics/thermal_work.hpp"
 #include "cobeam/solver/verlet.hpp"
@@ -141,8 +141,7 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   before.set_uniform(39.5);
   BondKernelOptions o{false};
   o.observe = true, o.previous_temperature = &before, o.dt = 1e-6;
-  compute_bond_loads(m.particles, m.bonds, o);
-  compute_spring_loads(m.particles, m.bonds, m.springs, o);
+  evaluate_bond_laws(m, o);
   gather_bond_loads(m.bonds, m.incidence, m.particles, true);
 
   std::vector<double> trace;
@@ -165,6 +164,35 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
 // just deleted (their d . f is taken off the gathered sums). The reference: Rankine alone on a
 // copy of the same state, then the full Zhou tensor on what is left; the RDEF limit is put
 // halfway between two of those particles' values, as in the test above.
+// Each law's energy of one bond (physics/bond_law.hpp, a scalar evaluation that must change
+// nothing) against the energy the laws' force passes write (the beams' from the vectorised
+// kernel): the same formulas by two routes, so they agree to round-off (1e-12 of the largest).
+TEST(Damage, EachBondsStoredEnergyIsItsOwnLaws) {
+  Composite c = composite_cube();
+  Model& m = c.model;
+  InterfaceSpringSettings springs;
+  springs.enabled = true;
+  springs.strength = 5.0e7;
+  springs.area = InterfaceSpringSettings::Area::beam;
+  make_interface_springs(m, springs, c.inclusions);
+  shake(m, 3);
+  m.particles.temperature.set_uniform(25.0);
+  evaluate_bond_laws(m, BondKernelOptions{true});
+  double largest = 0;
+  for (double e : m.bonds.energy) largest = std::max(largest, e);
+  ASSERT_GT(largest, 0.0);
+  std::size_t springs_seen = 0;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    EXPECT_NEAR(stored_bond_energy(m, k), m.bonds.energy[k], 1e-12 * largest) << "bond " << k;
+    springs_seen += m.bonds.law[k] == spring_law && !m.bonds.broken[k];
+  }
+  EXPECT_GT(springs_seen, 50u);
+  const std::vector<SpringState> after_pass = m.springs.state;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) stored_bond_energy(m, k);
+  for (std::size_t q = 0; q < after_pass.size(); ++q)
+    EXPECT_EQ(m.springs.state[q].max_opening, after_pass[q].max_opening) << "spring " << q;
+}
+
 TEST(Damage, RdefSeesTheStressesWithoutTheBeamsRankineDeletedInTheSameStep) {
   Composite c = composite_cube();
   Model& m = c.model;

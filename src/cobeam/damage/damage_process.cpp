@@ -4,7 +4,7 @@
 
 #include "cobeam/core/log.hpp"
 #include "cobeam/damage/phase_connectivity.hpp"
-#include "cobeam/physics/bond_energy.hpp"
+#include "cobeam/physics/bond_law.hpp"
 #include "cobeam/physics/spring_kernel.hpp"
 
 namespace cobeam {
@@ -31,7 +31,7 @@ void DamageProcess::remove_with_bonds(std::uint32_t q, std::int64_t step, double
       0.5 * (p.mass[q] * p.velocity[q].squaredNorm() + p.inertia[q] * p.angular_velocity[q].squaredNorm());
   inc.for_each(q, [&](std::uint32_t k, bool) {
     if (b.broken[k]) return;
-    released += bond_energy(p, b, model_.springs, k);
+    released += stored_bond_energy(model_, k);
     if (b.law[k] == spring_law) spring_break_temperature_[model_.springs.index_of(k)] = temperature;
     b.broken[k] = 1;
     b.force_on_i[k].setZero();
@@ -68,7 +68,7 @@ void DamageProcess::remove_orphans(std::vector<std::uint32_t>& candidates, std::
 void DamageProcess::break_beam(std::size_t k) {
   Particles& p = model_.particles;
   Bonds& b = model_.bonds;
-  ledger_.breakage_energy += bond_energy(p, b, model_.springs, k);
+  ledger_.breakage_energy += stored_bond_energy(model_, k);
   if (settings_.removal.enabled) {  // RDEF, after this, reads the stresses without this bond
     p.virial[b.i[k]] -= b.virial[k];
     p.virial[b.j[k]] -= b.virial[k];

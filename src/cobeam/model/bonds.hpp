@@ -9,6 +9,8 @@
 
 namespace cobeam {
 
+// Bonds::law: the index of a bond's law in physics/bond_laws.cpp's table, named here for the
+// code that sets or tests it.
 enum BondLaw : std::uint8_t { beam_law = 0, spring_law = 1 };
 
 struct Bonds {
@@ -28,8 +30,8 @@ struct Bonds {
   // follows from it (reference_tangent in physics/beam_bond.hpp; readers: physics/bond_geometry.hpp).
   std::vector<Vec3> axis;
   std::vector<std::uint8_t> broken;  // 1 = no longer acts
-  // Which law the bond follows. Beams go through the beam kernel; DDZM interface springs
-  // (model/interface_springs.hpp) through the spring kernel, which writes the same buffers.
+  // Which law the bond follows (physics/bond_law.hpp): the beam, or the DDZM interface spring
+  // (model/interface_springs.hpp). Each law's force pass writes its own bonds' slots below.
   std::vector<std::uint8_t> law;  // BondLaw
 
   // Per-bond output buffers, written by the bond kernel each step.

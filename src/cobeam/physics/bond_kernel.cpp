@@ -192,7 +192,7 @@ bool block_lanes(const Particles& p, Bonds& b, std::size_t k0, const BondKernelO
 
 void settle_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOptions& o, const BlockOut* out,
                  int lane) {
-  if (b.law[k] != beam_law) return;  // the spring kernel writes these slots
+  if (b.law[k] != beam_law) return;  // another law's pass writes these slots
   if (b.broken[k]) {
     b.force_on_i[k].setZero();
     b.moment_on_i[k].setZero();

@@ -7,7 +7,7 @@
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
-#include "cobeam/physics/bond_kernel.hpp"
+#include "cobeam/physics/bond_law.hpp"
 #include "cobeam/solver/lattice_stiffness.hpp"
 #include "cobeam/solver/rigid_modes.hpp"
 
@@ -267,6 +267,9 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   StaticResult result;
   const double scale = p.mean_radius();
   COBEAM_VERIFY(scale > 0, "particles without radius");
+  // The case reader refuses a static run with damage, the only source of such bonds.
+  COBEAM_VERIFY(law_without_static_tangent(model).empty(),
+                "bonds of the law '" << law_without_static_tangent(model) << "' have no static tangent");
 
   const FreeMask free = free_unknowns(model, constraints);
 

@@ -3,7 +3,7 @@
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
-#include "cobeam/physics/spring_kernel.hpp"
+#include "cobeam/physics/bond_law.hpp"
 #include "cobeam/physics/thermal_work.hpp"
 #include "cobeam/thermal/uniform_history.hpp"
 
@@ -22,9 +22,7 @@ VerletIntegrator::VerletIntegrator(Model& model, Constraints& constraints, Dampi
                        dt) {}
 
 void VerletIntegrator::evaluate_bonds(const BondKernelOptions& options) {
-  compute_bond_loads(model_.particles, model_.bonds, options);
-  if (model_.springs.empty()) return;
-  const SpringPassTotals t = compute_spring_loads(model_.particles, model_.bonds, model_.springs, options);
+  const BondPassTotals t = evaluate_bond_laws(model_, options);
   ledger_.interface_dissipation += t.dissipated;
   ledger_.breakage_energy += t.released;
 }
