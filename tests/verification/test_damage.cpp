@@ -53,6 +53,15 @@ Composite composite_cube(int sites = 9) {
 }
 
 // Random particle displacements of 1 % of a radius: a stress field with both signs everywhere.
+// Every bond joining the two phases becomes a DDZM spring (50 MPa, beam-section area).
+void add_interface_springs(Composite& c) {
+  InterfaceSpringSettings springs;
+  springs.enabled = true;
+  springs.strength = 5.0e7;
+  springs.area = InterfaceSpringSettings::Area::beam;
+  make_interface_springs(c.model, springs, c.inclusions);
+}
+
 void shake(Model& m, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -128,11 +137,7 @@ TEST(Damage, RdefRemovesExactlyTheParticlesOverTheLimitWithAllTheirBonds) {
 TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
   Composite c = composite_cube();
   Model& m = c.model;
-  InterfaceSpringSettings springs;
-  springs.enabled = true;
-  springs.strength = 5.0e7;
-  springs.area = InterfaceSpringSettings::Area::beam;
-  make_interface_springs(m, springs, c.inclusions);
+  add_interface_springs(c);
   ASSERT_GT(m.springs.size(), 50u);
   shake(m, 5);
   test::give_velocities(m.particles, 0.1, 9);
@@ -170,11 +175,7 @@ TEST(Damage, ObservedVirialsAndThermalWorkWithSprings) {
 TEST(Damage, EachBondsStoredEnergyIsItsOwnLaws) {
   Composite c = composite_cube();
   Model& m = c.model;
-  InterfaceSpringSettings springs;
-  springs.enabled = true;
-  springs.strength = 5.0e7;
-  springs.area = InterfaceSpringSettings::Area::beam;
-  make_interface_springs(m, springs, c.inclusions);
+  add_interface_springs(c);
   shake(m, 3);
   m.particles.temperature.set_uniform(25.0);
   evaluate_bond_laws(m, BondKernelOptions{true});

@@ -19,6 +19,14 @@ struct BondKernelOptions {
   double dt = 0;  // s
 };
 
+/// What a force pass did beyond the loads: the energy that damage took out of the bonds (none for
+/// beams, which break only by a damage criterion after the pass).
+struct BondPassTotals {
+  double dissipated = 0;  // J, by damage growth in this pass
+  double released = 0;    // J, stored energy of the bonds that broke in this pass
+  std::size_t newly_broken = 0;
+};
+
 /// Evaluates every intact bond at the particles' current state.
 void compute_bond_loads(const Particles& particles, Bonds& bonds, const BondKernelOptions& options);
 

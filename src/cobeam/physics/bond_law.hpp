@@ -12,13 +12,6 @@
 
 namespace cobeam {
 
-/// What a force pass did beyond the loads: the energy that damage took out of the bonds.
-struct BondPassTotals {
-  double dissipated = 0;  // J, by damage growth in this pass
-  double released = 0;    // J, stored energy of the bonds that broke in this pass
-  std::size_t newly_broken = 0;
-};
-
 struct BondLawEntry {
   std::string_view name;  // in docs and messages
   // Writes the buffers of this law's bonds at the model's state; a law whose bonds carry state

@@ -12,8 +12,7 @@ namespace cobeam {
 namespace {
 BondPassTotals evaluate_springs(Model& m, const BondKernelOptions& options) {
   if (m.springs.empty()) return {};
-  const SpringPassTotals t = compute_spring_loads(m.particles, m.bonds, m.springs, options);
-  return {t.dissipated, t.released, t.newly_broken};
+  return compute_spring_loads(m.particles, m.bonds, m.springs, options);
 }
 
 double spring_bond_energy(const Model& m, std::size_t k) {

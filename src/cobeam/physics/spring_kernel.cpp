@@ -6,7 +6,7 @@
 
 namespace cobeam {
 
-SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, const BondKernelOptions& o) {
+BondPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSprings& s, const BondKernelOptions& o) {
   const bool with_energy = o.with_energy;
   const auto n = static_cast<std::ptrdiff_t>(s.size());
   s.step_dissipated.assign(s.size(), 0.0);
@@ -46,7 +46,7 @@ SpringPassTotals compute_spring_loads(const Particles& p, Bonds& b, InterfaceSpr
     if (with_energy) b.energy[k] = r.energy;
     if (o.observe) observe_stored_bond(p, b, k, observed_growth(p, b, k, o.previous_temperature), o.dt);
   }
-  SpringPassTotals t;
+  BondPassTotals t;
   for (std::size_t q = 0; q < s.size(); ++q) {
     t.dissipated += s.step_dissipated[q];
     t.released += s.step_released[q];

@@ -13,14 +13,8 @@
 
 namespace cobeam {
 
-struct SpringPassTotals {
-  double dissipated = 0;       // J, by damage growth in this call
-  double released = 0;         // J, stored energy of the springs that broke in this call
-  std::size_t newly_broken = 0;
-};
-
 /// The options as for the bond kernel (temperature, energies, observations), for the spring bonds.
-SpringPassTotals compute_spring_loads(const Particles& particles, Bonds& bonds, InterfaceSprings& springs,
+BondPassTotals compute_spring_loads(const Particles& particles, Bonds& bonds, InterfaceSprings& springs,
                                       const BondKernelOptions& options);
 
 struct SpringCounts {
