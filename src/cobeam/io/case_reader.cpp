@@ -190,11 +190,8 @@ void add_calibration_keys(Schema& s) {
 
 // [output].
 void add_output_keys(Schema& s) {
-  // [output]
-  s.add(integer("output.series_every", "steps", "Steps between rows of series.csv").default_value(100).min(1));
-  s.add(integer("output.vtu_every", "steps", "Steps between VTU frames; 0 = first and last only")
-            .default_value(0)
-            .min(0));
+  // [output]: the writers' own keys (io/output_writers.cpp), then the run's.
+  for (const OutputWriterEntry& writer : output_writers()) writer.declare_keys(s);
   s.add(boolean("output.progress", "Progress lines on the terminal for long runs").default_value(true));
   s.add(boolean("output.energy_balance",
                 "Explicit runs: keep the energy ledger (thermal work, damping, damage) in series.csv and summary.json; "
@@ -205,14 +202,6 @@ void add_output_keys(Schema& s) {
              "Particle volume of the Zhou stress, Omega_i = V_i / phi: layered = phi of the surface layer or of the "
              "bulk, whichever holds the particle (walls loosen the layer next to them); sample = one phi (paper eq. 9)")
           .default_value("layered"));
-  s.add(choice("output.slice.normal", {"none", "x", "y", "z"},
-               "Cutting-plane slab written as slices/slice_FRAME.csv with each VTU frame (tools/plot_slice.py)")
-            .default_value("none"));
-  s.add(real_or_auto("output.slice.position", "m", "Slab plane coordinate along its normal; \"auto\" = box centre")
-            .default_value("auto"));
-  s.add(real_or_auto("output.slice.thickness", "m", "Slab thickness; \"auto\" = one mean diameter")
-            .default_value("auto")
-            .positive());
 }
 
 Schema make_schema() {
@@ -450,17 +439,7 @@ RunSettings translate(const Config& c) {
   }
   s.stress_volume = choose<StressVolume>(c, "output.stress_volume",
                                          {{"sample", StressVolume::sample}, {"layered", StressVolume::layered}});
-  const std::string& normal = c.string("output.slice.normal");
-  s.slice.enabled = normal != "none";
-  s.slice.axis = choose<int>(c, "output.slice.normal", {{"none", 0}, {"x", 0}, {"y", 1}, {"z", 2}});
-  if (!c.is_auto("output.slice.position")) s.slice.position = c.real("output.slice.position");
-  if (!c.is_auto("output.slice.thickness")) s.slice.thickness = c.real("output.slice.thickness");
-  if (!s.slice.enabled && (!c.is_auto("output.slice.position") || !c.is_auto("output.slice.thickness")))
-    problems.add(c.where("output.slice"), "output.slice.normal",
-                 "a slice position or thickness needs output.slice.normal");
-
-  s.series_every = c.integer("output.series_every");
-  s.vtu_every = c.integer("output.vtu_every");
+  for (const OutputWriterEntry& writer : output_writers()) writer.read(c, s.output, problems);
   s.progress = c.boolean("output.progress");
   s.energy_balance = c.boolean("output.energy_balance");
   s.damage = read_damage(c, s.materials, problems);

@@ -10,6 +10,7 @@
 #include "cobeam/calibrate/inverse.hpp"
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/damage/damage_settings.hpp"
+#include "cobeam/io/output_writer.hpp"
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/model/box.hpp"
 #include "cobeam/model/material.hpp"
@@ -69,16 +70,8 @@ struct RunSettings {
 
   StressVolume stress_volume = StressVolume::layered;  // Omega_i of the Zhou stress
   std::vector<ProbeSettings> probes;
-  struct SliceRequest {
-    bool enabled = false;
-    int axis = 0;                     // plane normal
-    std::optional<double> position;   // m; empty: the box centre
-    std::optional<double> thickness;  // m; empty: one mean diameter
-  } slice;
-
-  bool energy_balance = false;      // explicit runs: keep the energy ledger (always on with damage)
-  std::int64_t series_every = 100;  // steps between series.csv rows (and the last step)
-  std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only
+  OutputSettings output;       // the output writers' keys (io/output_writer.hpp)
+  bool energy_balance = false;  // explicit runs: keep the energy ledger (always on with damage)
   bool progress = true;
   std::int64_t max_steps = 0;  // > 0: stop after this many steps (CLI --max-steps; recorded as truncated)
 };

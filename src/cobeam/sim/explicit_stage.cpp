@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -64,8 +65,8 @@ EnergyResult energy_result(double initial, const EnergyLedger& ledger, double el
   return e;
 }
 
-// The time loop over a ready integrator: a series row every series_every steps and at the last,
-// a frame every vtu_every steps and at the last, the time spent in each.
+// The time loop over a ready integrator: the state observed every output.series_every steps and
+// at the last, each writer shown the states it is due at, the time spent in each.
 class ExplicitLoop {
  public:
   ExplicitLoop(const RunSettings& s, Model& m, RunBoundary& b, RunOutputs& out, VerletIntegrator& integrator,
@@ -74,21 +75,16 @@ class ExplicitLoop {
 
   void run(std::int64_t steps, SolveOutcome& o, ExplicitRun& e) {
     initial_energy_ = integrator_.kinetic_energy() + integrator_.elastic_energy();
-    observe(0, o);
-    outputs_.frames.write(model_, 0, 0.0, integrator_.temperature_change());
+    observe_and_write(0, steps, o, e);
     Progress progress(steps, s_.progress);
     for (std::int64_t step = 1; step <= steps; ++step) {
-      const bool series_due = step % s_.series_every == 0 || step == steps;
-      const bool frame_due =
-          ((s_.vtu_every > 0 && step % s_.vtu_every == 0) || step == steps) && outputs_.frames.last_step() != step;
+      const bool shown = observation_due(s_.output, step, steps) || outputs_.any_due(step, steps);
       // Between two unobserved steps the integrator may run the next first kick early (same bits).
-      timed(e.step_seconds, [&] { integrator_.step(series_due || frame_due); });
-      if (series_due) timed(e.series_seconds, [&] { observe(step, o); });
-      if (frame_due)
-        timed(e.frame_seconds,
-              [&] { outputs_.frames.write(model_, step, integrator_.time(), integrator_.temperature_change()); });
+      timed(e.step_seconds, [&] { integrator_.step(shown); });
+      if (shown) observe_and_write(step, steps, o, e);
       progress.update(step, integrator_.time());
     }
+    for (const auto& [name, seconds] : outputs_.seconds()) (name == "series" ? e.series_seconds : e.frame_seconds) += seconds;
   }
   double initial_energy() const { return initial_energy_; }
 
@@ -100,20 +96,28 @@ class ExplicitLoop {
     total += seconds_since(t0);
   }
 
-  // A series row of the current state (the integrator's loads are those of this state).
-  void observe(std::int64_t step, SolveOutcome& o) {
+  void observe_and_write(std::int64_t step, std::int64_t last, SolveOutcome& o, ExplicitRun& e) {
+    std::optional<Observation> observation;
+    if (observation_due(s_.output, step, last)) timed(e.series_seconds, [&] { observation = observe(step, o); });
+    const WriterState state(model_, boundary_.constraints, step, integrator_.time(), integrator_.temperature_change(),
+                            observation ? &*observation : nullptr, s_.stress_volume);
+    outputs_.write(state, last);
+  }
+
+  // The measurements of the current state (the integrator's loads are those of this state).
+  Observation observe(std::int64_t step, SolveOutcome& o) {
     o.time = integrator_.time();
     o.temperature_change = integrator_.temperature_change();
     o.kinetic = integrator_.kinetic_energy();
     o.elastic = integrator_.elastic_energy();
-    SeriesPoint point;
-    point.step = step, point.time = o.time, point.temperature_change = o.temperature_change;
-    point.kinetic = o.kinetic, point.elastic = o.elastic;
-    if (outputs_.energy_ledger) point.ledger = &integrator_.ledger(), point.initial_energy = initial_energy_;
-    if (damage_) point.damage = damage_->counts();
-    o.faces = outputs_.series.write(point, model_.particles, boundary_.layers, boundary_.constraints);
+    Observation observation;
+    observation.kinetic = o.kinetic, observation.elastic = o.elastic;
+    if (outputs_.energy_ledger) observation.ledger = &integrator_.ledger(), observation.initial_energy = initial_energy_;
+    if (damage_) observation.damage = damage_->counts();
+    observation.faces = o.faces = measure_faces(model_.particles, boundary_.layers);
     o.cte = macro_cte(o.faces, o.temperature_change);
-    if (damage_) log_damage_change(*point.damage, logged_, step, o.temperature_change);
+    if (damage_) log_damage_change(*observation.damage, logged_, step, o.temperature_change);
+    return observation;
   }
 
   const RunSettings& s_;

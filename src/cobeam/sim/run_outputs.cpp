@@ -1,5 +1,7 @@
 #include "cobeam/sim/run_outputs.hpp"
 
+#include <chrono>
+
 #include <fmt/format.h>
 
 #include "cobeam/core/error.hpp"
@@ -30,10 +32,32 @@ bool explicit_with_ledger(const RunSettings& s) {
 }  // namespace
 
 RunOutputs::RunOutputs(const fs::path& out, const RunSettings& s, const Model& model)
-    : energy_ledger(explicit_with_ledger(s)),
-      damage(explicit_with_damage(s)),
-      slice(resolve_slice(s, model)),
-      series(out / "series.csv", energy_ledger, damage),
-      frames(out, slice, s.stress_volume) {}
+    : energy_ledger(explicit_with_ledger(s)), damage(explicit_with_damage(s)) {
+  const OutputContext context{s, model, out, energy_ledger, damage};
+  for (const OutputWriterEntry& entry : output_writers())
+    if (auto writer = entry.make(context)) {
+      writers_.push_back(std::move(writer));
+      seconds_.emplace_back(entry.name, 0.0);
+    }
+}
+
+bool RunOutputs::any_due(std::int64_t step, std::int64_t last) const {
+  for (const auto& w : writers_)
+    if (w->due(step, last)) return true;
+  return false;
+}
+
+void RunOutputs::write(const WriterState& state, std::int64_t last, bool all) {
+  for (std::size_t k = 0; k < writers_.size(); ++k) {
+    if (!all && !writers_[k]->due(state.step, last)) continue;
+    const auto t0 = std::chrono::steady_clock::now();
+    writers_[k]->write(state);
+    seconds_[k].second += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+}
+
+void RunOutputs::record(RunResults& results) const {
+  for (const auto& w : writers_) w->record(results);
+}
 
 }  // namespace cobeam

@@ -41,7 +41,7 @@ RunResults run_simulation(const RunSettings& s, const RunContext& context) {
                              ? solve_static_increments(s, built.model, boundary, outputs)
                              : solve_explicit(s, built.model, boundary, outputs, context.out_dir);
   RunResults results = collect_results(s, built, boundary, std::move(outcome));
-  results.slice = outputs.slice;  // as the frames wrote it
+  outputs.record(results);  // what the writers wrote (the slice's plane)
   results.rss_before_loop_bytes = rss_before_loop;
   results.calibration = context.calibration;
   results.resolved_case = context.resolved_case;

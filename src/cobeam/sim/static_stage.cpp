@@ -31,6 +31,17 @@ void check_converged(const StaticResult& r, int increment, const StaticOptions& 
                   increment, std::max(r.residual, r.moment_residual), o.residual_tolerance, r.newton_iterations));
 }
 
+// Observes the equilibrium just found and shows it to every writer: a static run writes each one.
+void write_state(const RunSettings& s, const Model& model, const RunBoundary& boundary, RunOutputs& outputs,
+                 std::int64_t increment, std::int64_t last, SolveOutcome& o) {
+  Observation observation;
+  observation.elastic = o.elastic;
+  observation.faces = o.faces = measure_faces(model.particles, boundary.layers);
+  outputs.write(WriterState(model, boundary.constraints, increment, o.time, o.temperature_change, &observation,
+                            s.stress_volume),
+                last, true);
+}
+
 }  // namespace
 
 SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs) {
@@ -43,10 +54,7 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
   o.static_run.emplace().residual_tolerance = s.static_solver.options.residual_tolerance;
   temperature->apply(0.0, model.particles);
   o.temperature_change = model.particles.temperature.mean();
-  outputs.frames.write(model, 0, 0.0, o.temperature_change);
-  SeriesPoint point;
-  point.temperature_change = o.temperature_change;
-  o.faces = outputs.series.write(point, model.particles, boundary.layers, boundary.constraints);
+  write_state(s, model, boundary, outputs, 0, increments, o);
   for (int k = 1; k <= increments; ++k) {
     o.time = end * k / increments;
     temperature->apply(o.time, model.particles);
@@ -56,9 +64,7 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
     o.elastic = total_bond_energy(model.bonds);
     gather_bond_loads(model.bonds, model.incidence, model.particles);
     boundary.constraints.record_reactions(model.particles);
-    point.step = k, point.time = o.time, point.temperature_change = o.temperature_change, point.elastic = o.elastic;
-    o.faces = outputs.series.write(point, model.particles, boundary.layers, boundary.constraints);
-    outputs.frames.write(model, k, o.time, o.temperature_change);
+    write_state(s, model, boundary, outputs, k, increments, o);
     log::info(
         "increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
         "{:.2f} s set-up, {:.2f} s solve",

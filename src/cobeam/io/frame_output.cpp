@@ -1,0 +1,92 @@
+// The VTU frames (vtu/particles_NNNNNN.vtu) and their ParaView collection (particles.pvd): every
+// output.vtu_every steps, the first and the last, and every static increment.
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "cobeam/io/output_writer.hpp"
+#include "cobeam/io/run_settings.hpp"
+#include "cobeam/io/vtu_writer.hpp"
+
+namespace cobeam {
+namespace {
+
+using namespace config;
+namespace fs = std::filesystem;
+
+// Largest damage D of the interface springs at each particle (0 without springs).
+std::vector<double> particle_interface_damage(const Model& m) {
+  std::vector<double> d(m.particles.size(), 0.0);
+  for (std::size_t q = 0; q < m.springs.size(); ++q) {
+    const std::uint32_t k = m.springs.bond[q];
+    const double value = m.bonds.broken[k] ? 1.0 : m.springs.state[q].damage;
+    d[m.bonds.i[k]] = std::max(d[m.bonds.i[k]], value);
+    d[m.bonds.j[k]] = std::max(d[m.bonds.j[k]], value);
+  }
+  return d;
+}
+
+class FrameWriter final : public OutputWriter {
+ public:
+  FrameWriter(const fs::path& out, std::int64_t every)
+      : dir_(out / "vtu"), series_((out / "particles.pvd").string()), every_(every) {
+    fs::create_directories(dir_);
+  }
+
+  bool due(std::int64_t step, std::int64_t last) const override {
+    return step == 0 || step == last || (every_ > 0 && step % every_ == 0);
+  }
+
+  void write(const WriterState& s) override {
+    const Particles& p = s.model.particles;
+    displacement_.resize(p.size());
+    for (std::size_t k = 0; k < p.size(); ++k) displacement_[k] = p.position[k] - p.initial_position[k];
+    const ParticleStress& stress = s.stress();
+    interface_damage_ = particle_interface_damage(s.model);
+    std::vector<io::PointField> fields = {io::PointField::vector("displacement", displacement_),
+                                          io::PointField::vector("velocity", p.velocity),
+                                          io::PointField::vector("angular_velocity", p.angular_velocity),
+                                          io::PointField::vector("net_force", p.force),
+                                          io::PointField::tensor("stress", stress.tensor),
+                                          io::PointField::scalar("stress_mean", stress.mean),
+                                          io::PointField::scalar("stress_first_invariant", stress.first_invariant),
+                                          io::PointField::scalar("stress_von_mises", stress.von_mises),
+                                          io::PointField::scalar("radius", p.radius),
+                                          io::PointField::uint8("phase", p.phase),
+                                          io::PointField::uint8("alive", p.alive),
+                                          io::PointField::scalar("interface_damage", interface_damage_)};
+    if (!p.temperature.uniform()) {  // a uniform field is the series' temperature_change_K column
+      temperature_ = p.temperature.per_particle();
+      fields.push_back(io::PointField::scalar("temperature_change", temperature_));
+    }
+    const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
+    io::write_particles_vtu((dir_ / name).string(), p.position, fields);
+    series_.add_frame(s.time, "vtu/" + name);
+  }
+
+ private:
+  fs::path dir_;
+  io::PvdSeries series_;
+  std::int64_t every_;
+  std::vector<Vec3> displacement_;
+  std::vector<double> interface_damage_, temperature_;
+  int frames_ = 0;
+};
+
+void declare_frame_keys(Schema& s) {
+  s.add(integer("output.vtu_every", "steps", "Steps between VTU frames; 0 = first and last only")
+            .default_value(0)
+            .min(0));
+}
+
+void read_frame_keys(const Config& c, OutputSettings& s, Problems&) { s.vtu_every = c.integer("output.vtu_every"); }
+
+}  // namespace
+
+OutputWriterEntry frame_output() {
+  return {"frames", declare_frame_keys, read_frame_keys, [](const OutputContext& c) -> std::unique_ptr<OutputWriter> {
+            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every);
+          }};
+}
+
+}  // namespace cobeam
