@@ -30,7 +30,7 @@ target_include_directories(cobeam_lib PUBLIC src)
 target_compile_features(cobeam_lib PUBLIC cxx_std_20)
 target_compile_definitions(cobeam_lib PUBLIC COBEAM_VERSION="${PROJECT_VERSION}" COBEAM_GIT_COMMIT="${COBEAM_GIT_COMMIT}")
 target_link_libraries(cobeam_lib PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus fmt::fmt
-                                        nlohmann_json::nlohmann_json)
+                                        nlohmann_json::nlohmann_json ZLIB::ZLIB)
 if(COBEAM_OPENMP)
   target_link_libraries(cobeam_lib PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -1,5 +1,6 @@
 // cobeam command line. User mistakes (cobeam::UserError) are printed without a stack trace and give
-// exit code 2; internal errors give exit code 3.
+// exit code 2; internal errors give exit code 3; a run stopped by a signal after its checkpoint
+// gives exit code 4.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -36,6 +37,7 @@ struct RunArgs {
   std::vector<std::string> overrides;
   bool quiet = false;
   long long max_steps = 0;
+  long long stop_at_step = 0;
 };
 
 // --threads and --quiet, shared by every subcommand.
@@ -48,15 +50,28 @@ void apply_common_options(const RunArgs& a) {
   if (a.quiet) cobeam::log::set_level(cobeam::log::Level::warn);
 }
 
-// One run of the case with these overrides into out_dir, as `run` does it.
+// One run of the case with these overrides into out_dir, as `run` does it. resumable: it records
+// its origin and writes checkpoints; resume: it continues the folder's checkpoint.
 cobeam::RunResults simulate_case(const RunArgs& a, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir) {
+                                 const std::string& out_dir, bool resumable = false, bool resume = false) {
   cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, overrides);
   rc.settings.max_steps = a.max_steps;
+  rc.settings.stop_at_step = a.stop_at_step;
   nlohmann::json calibration;
   if (rc.settings.auto_calibration.enabled())
     rc.settings.materials = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
-  return cobeam::run_simulation(rc.settings, {out_dir, rc.config.resolved(), calibration});
+  cobeam::RunContext context;
+  context.out_dir = out_dir, context.resolved_case = rc.config.resolved(), context.calibration = calibration;
+  if (resumable)
+    context.origin = cobeam::RunOrigin{std::filesystem::absolute(a.case_file), overrides, a.max_steps};
+  context.resume = resume;
+  return cobeam::run_simulation(rc.settings, context);
+}
+
+// Exit code 4 with how to go on, for a run stopped after its checkpoint.
+int report_interrupted(const cobeam::RunInterrupted& e, const std::string& out) {
+  std::fprintf(stderr, "stopped: %s\nresume with: cobeam resume %s\n", e.what(), out.c_str());
+  return 4;
 }
 
 // The run's results on stdout: size and time, the CTEs, the composite's ratios and the probes.
@@ -84,7 +99,25 @@ void print_results(const cobeam::RunResults& r, const std::string& out) {
 
 int run_command(const RunArgs& a) {
   apply_common_options(a);
-  print_results(simulate_case(a, a.overrides, a.out), a.out);
+  try {
+    print_results(simulate_case(a, a.overrides, a.out, true), a.out);
+  } catch (const cobeam::RunInterrupted& e) {
+    return report_interrupted(e, a.out);
+  }
+  return 0;
+}
+
+// Continues the run in `a.out` from its checkpoint, with the case and options it was started with.
+int resume_command(RunArgs a) {
+  apply_common_options(a);
+  const cobeam::RunOrigin origin = cobeam::read_run_origin(a.out);
+  a.case_file = origin.case_file.string();
+  a.max_steps = origin.max_steps;
+  try {
+    print_results(simulate_case(a, origin.overrides, a.out, true, true), a.out);
+  } catch (const cobeam::RunInterrupted& e) {
+    return report_interrupted(e, a.out);
+  }
   return 0;
 }
 
@@ -233,6 +266,20 @@ int main(int argc, char** argv) {
       ->add_option("--max-steps", run.max_steps,
                    "Stop after N steps (trial or timing runs; summary.json says truncated)")
       ->check(CLI::PositiveNumber);
+  run_cmd
+      ->add_option("--stop-at-step", run.stop_at_step,
+                   "Write a checkpoint after step N and stop, as Ctrl-C would (exit code 4; then cobeam resume DIR)")
+      ->check(CLI::PositiveNumber);
+
+  RunArgs resume;
+  CLI::App* resume_cmd =
+      app.add_subcommand("resume", "Continue a stopped run from its checkpoint: cobeam resume DIR [--threads N]");
+  resume_cmd->add_option("dir", resume.out, "The run folder")->required();
+  resume_cmd->add_option("--threads", resume.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::NonNegativeNumber);
+  resume_cmd->add_option("--stop-at-step", resume.stop_at_step, "Checkpoint after step N and stop again")
+      ->check(CLI::PositiveNumber);
+  resume_cmd->add_flag("--quiet", resume.quiet, "Only warnings and errors on the terminal");
 
   RunArgs sweep;
   std::string sweep_param, sweep_values;
@@ -287,6 +334,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run_cmd) return run_command(run);
+    if (*resume_cmd) return resume_command(resume);
     if (*sweep_cmd) return sweep_command(sweep, sweep_param, sweep_values);
     if (*cal_cmd) return calibrate_command(cal);
     if (*ten_cmd) return tensile_command(ten);

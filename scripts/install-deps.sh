@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake
-  libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libomp-dev
+  libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libomp-dev zlib1g-dev
   libgtest-dev libbenchmark-dev valgrind
   python3 python3-numpy python3-matplotlib python3-meshio
 )

@@ -70,7 +70,9 @@ nlohmann::json run(const std::string& name, const std::string& boundary) {
   const fs::path out = fs::temp_directory_path() / ("cobeam_composite_" + name);
   fs::remove_all(out);
   const auto rc = cobeam::io::read_run_case_string(composite_case(boundary), name + ".toml");
-  return cobeam::io::summary_json(cobeam::run_simulation(rc.settings, {out, rc.config.resolved(), nullptr}));
+  cobeam::RunContext context;
+  context.out_dir = out, context.resolved_case = rc.config.resolved();
+  return cobeam::io::summary_json(cobeam::run_simulation(rc.settings, context));
 }
 
 TEST(Composite, EqualCtesGiveZeroStressAndMatrixCteInAFreeBody) {

@@ -16,7 +16,7 @@ void Progress::update(std::int64_t steps_done, double simulated_time) {
   const double now = elapsed();
   if (now < delay_ || now - last_print_ < interval_) return;
   last_print_ = now;
-  const double rate = static_cast<double>(steps_done) / now;
+  const double rate = static_cast<double>(steps_done - first_) / now;
   const double eta = rate > 0 ? static_cast<double>(total_ - steps_done) / rate : 0.0;
   log::info("step {}/{} ({:.0f}%)  t = {:.4g} s  {:.0f} steps/s  ETA {:.0f} s", steps_done, total_,
             100.0 * static_cast<double>(steps_done) / static_cast<double>(total_), simulated_time, rate, eta);

@@ -12,6 +12,8 @@ class Progress {
   /// Call after each step with the step count done and the simulated time.
   void update(std::int64_t steps_done, double simulated_time);
   double elapsed() const;
+  /// A run resumed after `steps_done`: the rate counts the steps from there.
+  void start_at(std::int64_t steps_done) { first_ = steps_done; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -20,6 +22,7 @@ class Progress {
   double delay_, interval_;
   Clock::time_point start_;
   double last_print_ = 0;
+  std::int64_t first_ = 0;
 };
 
 }  // namespace cobeam

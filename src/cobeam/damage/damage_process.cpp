@@ -159,4 +159,53 @@ DamageCounts DamageProcess::counts() const {
   return c;
 }
 
+void DamageProcess::save(ArchiveWriter& out) const {
+  out.put(step_), out.put(time_), out.put(temperature_);
+  out.put<std::uint64_t>(removals_.size());
+  for (const RemovedParticle& r : removals_) {  // field by field: the struct has padding
+    out.put(r.id), out.put(r.step), out.put(r.time), out.put(r.temperature_change), out.put(r.position);
+    out.put(r.phase), out.put(r.stress), out.put<std::uint8_t>(r.orphan);
+  }
+  out.put(total_mass_), out.put(removed_mass_);
+  out.put<std::uint64_t>(broken_bonds_), out.put<std::uint64_t>(orphans_);
+  for (const auto* t : {&first_removal_, &first_matrix_failure_, &first_spring_damage_, &full_debond_, &separation_})
+    out.put<std::uint8_t>(t->has_value()), out.put(t->value_or(0.0));
+  for (const auto* s : {&full_debond_step_, &separation_step_})
+    out.put<std::uint8_t>(s->has_value()), out.put(s->value_or(0));
+  for (const auto& t : debond_temperatures_) out.put<std::uint8_t>(t.has_value()), out.put(t.value_or(0.0));
+  out.put(spring_break_temperature_);
+  out.put<std::uint64_t>(broken_at_last_separation_check_);
+}
+
+namespace {
+template <class T>
+std::optional<T> get_optional(ArchiveReader& in, std::string_view what) {
+  const bool has = in.get<std::uint8_t>(what) != 0;
+  const T value = in.get<T>(what);
+  return has ? std::optional<T>(value) : std::nullopt;
+}
+}  // namespace
+
+void DamageProcess::restore(ArchiveReader& in) {
+  step_ = in.get<std::int64_t>("damage step"), time_ = in.get<double>("damage time");
+  temperature_ = in.get<double>("damage temperature");
+  const auto removals = in.get<std::uint64_t>("removal count");
+  if (removals > model_.particles.size()) in.fail("removal count", "more removals than particles");
+  removals_.resize(removals);
+  for (RemovedParticle& r : removals_) {
+    r.id = in.get<std::uint32_t>("removal"), r.step = in.get<std::int64_t>("removal");
+    r.time = in.get<double>("removal"), r.temperature_change = in.get<double>("removal");
+    r.position = in.get<Vec3>("removal"), r.phase = in.get<std::uint8_t>("removal");
+    r.stress = in.get<double>("removal"), r.orphan = in.get<std::uint8_t>("removal") != 0;
+  }
+  total_mass_ = in.get<double>("damage mass"), removed_mass_ = in.get<double>("damage mass");
+  broken_bonds_ = in.get<std::uint64_t>("broken bonds"), orphans_ = in.get<std::uint64_t>("orphans");
+  for (auto* t : {&first_removal_, &first_matrix_failure_, &first_spring_damage_, &full_debond_, &separation_})
+    *t = get_optional<double>(in, "first events");
+  for (auto* s : {&full_debond_step_, &separation_step_}) *s = get_optional<std::int64_t>(in, "event steps");
+  for (auto& t : debond_temperatures_) t = get_optional<double>(in, "debond temperatures");
+  in.get_into(spring_break_temperature_, "spring break temperatures");
+  broken_at_last_separation_check_ = in.get<std::uint64_t>("separation check");
+}
+
 }  // namespace cobeam

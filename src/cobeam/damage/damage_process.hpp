@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/damage/crack_analysis.hpp"
 #include "cobeam/damage/damage_criterion.hpp"
 #include "cobeam/damage/damage_settings.hpp"
@@ -60,6 +61,11 @@ class DamageProcess final : public DamageActions {
   const std::array<std::optional<double>, 3>& debond_temperatures() const { return debond_temperatures_; }
   /// Per interface spring: the temperature change at which it broke (NaN: intact).
   const std::vector<double>& spring_break_temperatures() const { return spring_break_temperature_; }
+
+  /// The process's books for a checkpoint (the criteria keep nothing between steps); restore
+  /// takes them back into a process made for the same model and settings.
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in);
 
  private:
   void remove_with_bonds(std::uint32_t q, std::int64_t step, double time, double temperature, double stress,

@@ -193,6 +193,15 @@ void add_output_keys(Schema& s) {
   // [output]: the writers' own keys (io/output_writers.cpp), then the run's.
   for (const OutputWriterEntry& writer : output_writers()) writer.declare_keys(s);
   s.add(boolean("output.progress", "Progress lines on the terminal for long runs").default_value(true));
+  s.add(integer("output.checkpoint_every", "steps",
+                "Explicit runs: steps between checkpoints (checkpoint/state.bin; cobeam resume DIR); 0 = by the clock only")
+            .default_value(0)
+            .min(0));
+  s.add(real("output.checkpoint_minutes", "min",
+             "Explicit runs: wall-clock minutes between checkpoints; 0 = by step count only. Ctrl-C and SIGTERM "
+             "always write one")
+            .default_value(30.0)
+            .min(0.0));
   s.add(boolean("output.energy_balance",
                 "Explicit runs: keep the energy ledger (thermal work, damping, damage) in series.csv and summary.json; "
                 "always on when damage is active; costs a pass over the bonds per step while the temperature changes")
@@ -441,6 +450,8 @@ RunSettings translate(const Config& c) {
                                          {{"sample", StressVolume::sample}, {"layered", StressVolume::layered}});
   for (const OutputWriterEntry& writer : output_writers()) writer.read(c, s.output, problems);
   s.progress = c.boolean("output.progress");
+  s.checkpoint.every_steps = c.integer("output.checkpoint_every");
+  s.checkpoint.every_minutes = c.real("output.checkpoint_minutes");
   s.energy_balance = c.boolean("output.energy_balance");
   s.damage = read_damage(c, s.materials, problems);
   if (s.damage.any() && s.solver == SolverKind::static_equilibrium)

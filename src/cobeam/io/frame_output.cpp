@@ -1,6 +1,7 @@
 // The VTU frames (vtu/particles_NNNNNN.vtu) and their ParaView collection (particles.pvd): every
 // output.vtu_every steps, the first and the last, and every static increment.
 #include <algorithm>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -28,9 +29,21 @@ std::vector<double> particle_interface_damage(const Model& m) {
 
 class FrameWriter final : public OutputWriter {
  public:
-  FrameWriter(const fs::path& out, std::int64_t every)
-      : dir_(out / "vtu"), series_((out / "particles.pvd").string()), every_(every) {
+  FrameWriter(const fs::path& out, std::int64_t every, bool resuming)
+      : dir_(out / "vtu"), pvd_path_(out / "particles.pvd"), every_(every) {
     fs::create_directories(dir_);
+    if (!resuming) series_.emplace(pvd_path_.string());
+  }
+  void save(ArchiveWriter& out) const override {
+    out.put<std::uint64_t>(series_->frames().size());
+    for (const io::PvdSeries::Frame& f : series_->frames()) out.put(f.time), out.put(f.file);
+  }
+  void restore(ArchiveReader& in) override {
+    std::vector<io::PvdSeries::Frame> frames(in.get<std::uint64_t>("frame count"));
+    if (frames.size() > 100'000'000) in.fail("frame count", "not a frame count");
+    for (io::PvdSeries::Frame& f : frames) f.time = in.get<double>("frame time"), f.file = in.get_string("frame", 4096);
+    frames_ = static_cast<int>(frames.size());
+    series_.emplace(pvd_path_.string(), std::move(frames));
   }
 
   bool due(std::int64_t step, std::int64_t last) const override {
@@ -61,12 +74,12 @@ class FrameWriter final : public OutputWriter {
     }
     const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
     io::write_particles_vtu((dir_ / name).string(), p.position, fields);
-    series_.add_frame(s.time, "vtu/" + name);
+    series_->add_frame(s.time, "vtu/" + name);
   }
 
  private:
-  fs::path dir_;
-  io::PvdSeries series_;
+  fs::path dir_, pvd_path_;
+  std::optional<io::PvdSeries> series_;
   std::int64_t every_;
   std::vector<Vec3> displacement_;
   std::vector<double> interface_damage_, temperature_;
@@ -85,7 +98,7 @@ void read_frame_keys(const Config& c, OutputSettings& s, Problems&) { s.vtu_ever
 
 OutputWriterEntry frame_output() {
   return {"frames", declare_frame_keys, read_frame_keys, [](const OutputContext& c) -> std::unique_ptr<OutputWriter> {
-            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every);
+            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every, c.resuming);
           }};
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/core/case_schema.hpp"
 #include "cobeam/damage/damage_process.hpp"
 #include "cobeam/measure/face_measure.hpp"
@@ -82,6 +83,10 @@ class OutputWriter {
   virtual void write(const WriterState& state) = 0;
   /// What summary.json says about what it wrote (nothing by default).
   virtual void record(RunResults&) const {}
+  /// Where it stands, for a checkpoint; a writer made with OutputContext::resuming opens its
+  /// files at restore, as the checkpoint left them (nothing to keep by default).
+  virtual void save(ArchiveWriter&) const {}
+  virtual void restore(ArchiveReader&) {}
 };
 
 /// What a writer's maker may read.
@@ -91,6 +96,7 @@ struct OutputContext {
   std::filesystem::path out;  // the run folder
   bool energy_ledger = false;  // explicit runs that keep the ledger (always with damage)
   bool damage = false;         // explicit runs with a damage criterion
+  bool resuming = false;       // from a checkpoint: restore() opens the files, nothing is cleared
 };
 
 /// One writer as a case file knows it: its keys, how they are read into OutputSettings, and its

@@ -71,9 +71,14 @@ struct RunSettings {
   StressVolume stress_volume = StressVolume::layered;  // Omega_i of the Zhou stress
   std::vector<ProbeSettings> probes;
   OutputSettings output;       // the output writers' keys (io/output_writer.hpp)
+  struct CheckpointSettings {
+    std::int64_t every_steps = 0;  // 0: not by step count
+    double every_minutes = 30;     // wall clock between checkpoints; 0: not by the clock
+  } checkpoint;
   bool energy_balance = false;  // explicit runs: keep the energy ledger (always on with damage)
   bool progress = true;
   std::int64_t max_steps = 0;  // > 0: stop after this many steps (CLI --max-steps; recorded as truncated)
+  std::int64_t stop_at_step = 0;  // > 0: checkpoint after this step and stop, as on Ctrl-C (CLI --stop-at-step)
 };
 
 }  // namespace cobeam

@@ -31,10 +31,13 @@ std::vector<std::string> series_header(bool energy_ledger, bool damage) {
 class SeriesWriter final : public OutputWriter {
  public:
   SeriesWriter(const OutputContext& c, const OutputSettings& s)
-      : csv_((c.out / "series.csv").string(), series_header(c.energy_ledger, c.damage)),
-        settings_(s),
-        energy_ledger_(c.energy_ledger),
-        damage_(c.damage) {}
+      : path_(c.out / "series.csv"), settings_(s), energy_ledger_(c.energy_ledger), damage_(c.damage) {
+    if (!c.resuming) csv_.emplace(path_.string(), series_header(energy_ledger_, damage_));
+  }
+  void save(ArchiveWriter& out) const override { out.put<std::uint64_t>(csv_->bytes()); }
+  void restore(ArchiveReader& in) override {
+    csv_.emplace(path_.string(), series_header(energy_ledger_, damage_), in.get<std::uint64_t>("series.csv size"));
+  }
 
   bool due(std::int64_t step, std::int64_t last) const override { return observation_due(settings_, step, last); }
 
@@ -60,11 +63,12 @@ class SeriesWriter final : public OutputWriter {
                              c.removed_mass_fraction, static_cast<double>(c.broken_bonds),
                              static_cast<double>(c.springs_damaged), static_cast<double>(c.springs_broken)});
     }
-    csv_.row(row);
+    csv_->row(row);
   }
 
  private:
-  io::CsvWriter csv_;
+  std::filesystem::path path_;
+  std::optional<io::CsvWriter> csv_;
   OutputSettings settings_;
   bool energy_ledger_, damage_;
 };

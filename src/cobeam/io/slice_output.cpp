@@ -39,6 +39,8 @@ class SliceWriter final : public OutputWriter {
   }
 
   void record(RunResults& results) const override { results.slice = slice_; }
+  void save(ArchiveWriter& out) const override { out.put<std::int64_t>(slices_); }
+  void restore(ArchiveReader& in) override { slices_ = static_cast<int>(in.get<std::int64_t>("slice count")); }
 
  private:
   fs::path dir_;

@@ -407,6 +407,11 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
 
 PvdSeries::PvdSeries(std::string pvd_path) : path_(std::move(pvd_path)) { rewrite(); }
 
+PvdSeries::PvdSeries(std::string pvd_path, std::vector<Frame> frames)
+    : path_(std::move(pvd_path)), frames_(std::move(frames)) {
+  rewrite();
+}
+
 void PvdSeries::add_frame(double time, const std::string& relative_vtu_path) {
   COBEAM_VERIFY(std::isfinite(time), "frame time " << time << " is not finite");
   frames_.push_back(Frame{time, relative_vtu_path});

@@ -64,6 +64,13 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
 class PvdSeries {
  public:
   explicit PvdSeries(std::string pvd_path);
+  struct Frame {
+    double time;
+    std::string file;
+  };
+  /// The collection as a checkpoint left it: these frames, rewritten now.
+  PvdSeries(std::string pvd_path, std::vector<Frame> frames);
+  const std::vector<Frame>& frames() const { return frames_; }
 
   /// Appends a DataSet entry; `relative_vtu_path` is relative to the .pvd file's directory.
   /// If the rewrite fails, the frame is not kept and UserError is thrown.
@@ -73,10 +80,6 @@ class PvdSeries {
   std::size_t frame_count() const { return frames_.size(); }
 
  private:
-  struct Frame {
-    double time;
-    std::string file;
-  };
   void rewrite() const;
 
   std::string path_;

@@ -7,10 +7,13 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/core/error.hpp"
+#include "cobeam/core/interrupt.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/core/progress.hpp"
 #include "cobeam/damage/damage_process.hpp"
+#include "cobeam/sim/checkpoint.hpp"
 #include "cobeam/sim/damage_outputs.hpp"
 #include "cobeam/sim/temperature_stage.hpp"
 #include "cobeam/solver/timestep.hpp"
@@ -66,25 +69,71 @@ EnergyResult energy_result(double initial, const EnergyLedger& ledger, double el
 }
 
 // The time loop over a ready integrator: the state observed every output.series_every steps and
-// at the last, each writer shown the states it is due at, the time spent in each.
+// at the last, each writer shown the states it is due at, checkpoints when due, the time spent in
+// each.
 class ExplicitLoop {
  public:
   ExplicitLoop(const RunSettings& s, Model& m, RunBoundary& b, RunOutputs& out, VerletIntegrator& integrator,
-               DamageProcess* damage)
-      : s_(s), model_(m), boundary_(b), outputs_(out), integrator_(integrator), damage_(damage) {}
+               DamageProcess* damage, Checkpointer* checkpoints)
+      : s_(s), model_(m), boundary_(b), outputs_(out), integrator_(integrator), damage_(damage),
+        checkpoints_(checkpoints) {}
 
-  void run(std::int64_t steps, SolveOutcome& o, ExplicitRun& e) {
+  // The start: the energy the balance counts from, and the state at step 0.
+  void start(SolveOutcome& o, ExplicitRun& e) {
     initial_energy_ = integrator_.kinetic_energy() + integrator_.elastic_energy();
-    observe_and_write(0, steps, o, e);
+    observe_and_write(0, o.steps, o, e);
+  }
+
+  // From the step after the integrator's to the last; throws RunInterrupted after the checkpoint a
+  // signal or --stop-at-step asked for.
+  void run(SolveOutcome& o, ExplicitRun& e) {
+    const std::int64_t steps = o.steps;
+    std::optional<InterruptGuard> guard;
+    if (checkpoints_) guard.emplace();
     Progress progress(steps, s_.progress);
-    for (std::int64_t step = 1; step <= steps; ++step) {
-      const bool shown = observation_due(s_.output, step, steps) || outputs_.any_due(step, steps);
+    progress.start_at(integrator_.steps_done());
+    for (std::int64_t step = integrator_.steps_done() + 1; step <= steps; ++step) {
+      const bool checkpoint = checkpoints_ && checkpoints_->due(step, steps);
+      const bool shown = checkpoint || observation_due(s_.output, step, steps) || outputs_.any_due(step, steps);
       // Between two unobserved steps the integrator may run the next first kick early (same bits).
       timed(e.step_seconds, [&] { integrator_.step(shown); });
       if (shown) observe_and_write(step, steps, o, e);
+      if (checkpoint) write_checkpoint(step, o, e);
       progress.update(step, integrator_.time());
     }
-    for (const auto& [name, seconds] : outputs_.seconds()) (name == "series" ? e.series_seconds : e.frame_seconds) += seconds;
+    for (const auto& [name, seconds] : outputs_.seconds())
+      (name == "series" ? e.series_seconds : e.frame_seconds) += seconds;
+  }
+
+  // Everything a checkpoint holds, in this order: the model's state, the integrator's, the damage
+  // process's, the loop's own (the last observation, the timings so far) and the writers'.
+  std::string save(const SolveOutcome& o, const ExplicitRun& e) const {
+    ArchiveWriter out;
+    save_model_state(model_, out);
+    integrator_.save(out);
+    out.put<std::uint8_t>(damage_ != nullptr);
+    if (damage_) damage_->save(out);
+    out.put(initial_energy_), out.put(logged_);
+    out.put(o.time), out.put(o.temperature_change), out.put(o.kinetic), out.put(o.elastic);
+    out.put(o.faces), out.put(o.cte);
+    out.put(e.step_seconds), out.put(e.series_seconds), out.put(e.frame_seconds);
+    outputs_.save(out);
+    return out.bytes();
+  }
+  void restore(ArchiveReader& in, SolveOutcome& o, ExplicitRun& e) {
+    restore_model_state(model_, in);
+    integrator_.restore(in);
+    if ((in.get<std::uint8_t>("damage") != 0) != (damage_ != nullptr))
+      in.fail("damage", "the checkpoint's run and this one differ in damage");
+    if (damage_) damage_->restore(in);
+    initial_energy_ = in.get<double>("initial energy"), logged_ = in.get<DamageCounts>("damage counts");
+    o.time = in.get<double>("time"), o.temperature_change = in.get<double>("temperature");
+    o.kinetic = in.get<double>("kinetic energy"), o.elastic = in.get<double>("elastic energy");
+    o.faces = in.get<FaceMeasures>("face measures"), o.cte = in.get<Vec3>("CTE");
+    e.step_seconds = in.get<double>("timing"), e.series_seconds = in.get<double>("timing");
+    e.frame_seconds = in.get<double>("timing");
+    outputs_.restore(in);
+    if (in.remaining() != 0) in.fail("state", "bytes left over after the state");
   }
   double initial_energy() const { return initial_energy_; }
 
@@ -102,6 +151,15 @@ class ExplicitLoop {
     const WriterState state(model_, boundary_.constraints, step, integrator_.time(), integrator_.temperature_change(),
                             observation ? &*observation : nullptr, s_.stress_volume);
     outputs_.write(state, last);
+  }
+
+  void write_checkpoint(std::int64_t step, const SolveOutcome& o, const ExplicitRun& e) {
+    checkpoints_->write(step, integrator_.time(), save(o, e));
+    if (checkpoints_->stop_after(step))
+      throw RunInterrupted(fmt::format("stopped after step {} of {} ({}); the checkpoint holds this state",
+                                       step, o.steps,
+                                       interrupt_signal() != 0 ? fmt::format("signal {}", interrupt_signal())
+                                                               : std::string("--stop-at-step")));
   }
 
   // The measurements of the current state (the integrator's loads are those of this state).
@@ -126,14 +184,32 @@ class ExplicitLoop {
   RunOutputs& outputs_;
   VerletIntegrator& integrator_;
   DamageProcess* damage_;
+  Checkpointer* checkpoints_;
   double initial_energy_ = 0;
   DamageCounts logged_{};
+};
+
+// The loop's integrator, with the damage hook when the case has damage.
+struct Integration {
+  Integration(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs, SolveOutcome& o)
+      : integrator(model, boundary.constraints, s.damping,
+                   make_temperature_source(s, o.explicit_run->dt, o.steps), o.explicit_run->dt) {
+    integrator.track_energy(outputs.energy_ledger);
+    if (!outputs.damage) return;
+    damage = std::make_unique<DamageProcess>(model, s.damage, s.stress_volume, integrator.ledger());
+    integrator.observe_bond_virials(s.damage.removal.enabled);  // RDEF's particle stresses
+    integrator.set_after_loads([this](std::int64_t step) {
+      return damage->after_loads(step, integrator.time(), integrator.temperature_change());
+    });
+  }
+  VerletIntegrator integrator;
+  std::unique_ptr<DamageProcess> damage;
 };
 
 }  // namespace
 
 SolveOutcome solve_explicit(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs,
-                            const std::filesystem::path& out) {
+                            const ExplicitContext& context) {
   const auto start = Clock::now();
   SolveOutcome o;
   ExplicitRun& e = o.explicit_run.emplace(choose_time_step(s, model));
@@ -143,26 +219,27 @@ SolveOutcome solve_explicit(const RunSettings& s, Model& model, RunBoundary& bou
   log::info("time step: {:.4g} s (critical estimate {:.4g} s, sqrt(m/k_n) {:.4g} s); {} steps, {:.4g} s simulated",
             e.dt, e.estimate.critical, e.estimate.characteristic, o.steps, static_cast<double>(o.steps) * e.dt);
 
-  VerletIntegrator integrator(model, boundary.constraints, s.damping, make_temperature_source(s, e.dt, o.steps), e.dt);
-  integrator.track_energy(outputs.energy_ledger);
-  std::unique_ptr<DamageProcess> damage;
-  if (outputs.damage) {
-    damage = std::make_unique<DamageProcess>(model, s.damage, s.stress_volume, integrator.ledger());
-    integrator.observe_bond_virials(s.damage.removal.enabled);  // RDEF's particle stresses
-    integrator.set_after_loads([&](std::int64_t step) {
-      return damage->after_loads(step, integrator.time(), integrator.temperature_change());
-    });
+  Integration run(s, model, boundary, outputs, o);
+  std::optional<Checkpointer> checkpoints;
+  if (context.case_hash) checkpoints.emplace(s, context.out, *context.case_hash, model_hash(model));
+  ExplicitLoop loop(s, model, boundary, outputs, run.integrator, run.damage.get(), checkpoints ? &*checkpoints : nullptr);
+  if (context.resume) {
+    const io::CheckpointContents c = checkpoints->read();
+    ArchiveReader in(c.payload, (checkpoint_folder(context.out) / "state.bin").string());
+    loop.restore(in, o, e);
+    log::info("resuming after step {} of {} (t = {:.6g} s)", c.header.step, o.steps, c.header.time);
+  } else {
+    run.integrator.initialise();
+    loop.start(o, e);
   }
-  integrator.initialise();
-  ExplicitLoop loop(s, model, boundary, outputs, integrator, damage.get());
-  loop.run(o.steps, o, e);
+  loop.run(o, e);
   o.loop_seconds = seconds_since(start);
   const double in_loop = e.step_seconds + e.series_seconds + e.frame_seconds;
   log::info("loop: {:.2f} s in steps, {:.2f} s in series rows, {:.2f} s in VTU frames ({:.1f} % output)",
             e.step_seconds, e.series_seconds, e.frame_seconds,
             in_loop > 0 ? 100.0 * (e.series_seconds + e.frame_seconds) / in_loop : 0.0);
-  if (outputs.energy_ledger) o.energy = energy_result(loop.initial_energy(), integrator.ledger(), o.elastic, o.kinetic);
-  if (damage) o.damage = finish_damage(*damage, model, s, out);
+  if (outputs.energy_ledger) o.energy = energy_result(loop.initial_energy(), run.integrator.ledger(), o.elastic, o.kinetic);
+  if (run.damage) o.damage = finish_damage(*run.damage, model, s, context.out);
   return o;
 }
 

@@ -2,7 +2,9 @@
 // The explicit solver's stage: the time step from the critical estimate, the temperature source,
 // velocity Verlet with the damage hook when the case has damage, and the loop's outputs (series
 // rows, VTU frames, progress) at their steps.
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include "cobeam/io/run_settings.hpp"
 #include "cobeam/model/model.hpp"
@@ -12,8 +14,13 @@
 
 namespace cobeam {
 
-/// `out`: the run folder, for the damage files written at the end.
+struct ExplicitContext {
+  std::filesystem::path out;               // the run folder (the damage files, the checkpoints)
+  std::optional<std::uint64_t> case_hash;  // with it the run writes checkpoints (sim/checkpoint.hpp)
+  bool resume = false;                     // from the folder's checkpoint, not from the start
+};
+
 SolveOutcome solve_explicit(const RunSettings& settings, Model& model, RunBoundary& boundary, RunOutputs& outputs,
-                            const std::filesystem::path& out);
+                            const ExplicitContext& context);
 
 }  // namespace cobeam

@@ -14,6 +14,8 @@ void prepare_run_folder(const fs::path& out) {
   fs::create_directories(out, ec);
   if (ec) throw UserError(fmt::format("cannot create output folder '{}': {}", out.string(), ec.message()));
   fs::remove(out / "summary.json");
+  fs::remove(out / "series.csv");
+  fs::remove_all(out / "checkpoint");
   fs::remove(out / "particles.pvd");
   fs::remove(out / "damage" / "removals.csv");
   fs::remove(out / "damage" / "crack_analysis.json");
@@ -31,9 +33,9 @@ bool explicit_with_ledger(const RunSettings& s) {
 }
 }  // namespace
 
-RunOutputs::RunOutputs(const fs::path& out, const RunSettings& s, const Model& model)
+RunOutputs::RunOutputs(const fs::path& out, const RunSettings& s, const Model& model, bool resuming)
     : energy_ledger(explicit_with_ledger(s)), damage(explicit_with_damage(s)) {
-  const OutputContext context{s, model, out, energy_ledger, damage};
+  const OutputContext context{s, model, out, energy_ledger, damage, resuming};
   for (const OutputWriterEntry& entry : output_writers())
     if (auto writer = entry.make(context)) {
       writers_.push_back(std::move(writer));
@@ -58,6 +60,24 @@ void RunOutputs::write(const WriterState& state, std::int64_t last, bool all) {
 
 void RunOutputs::record(RunResults& results) const {
   for (const auto& w : writers_) w->record(results);
+}
+
+void RunOutputs::save(ArchiveWriter& out) const {
+  out.put<std::uint64_t>(writers_.size());
+  for (std::size_t k = 0; k < writers_.size(); ++k) {
+    out.put(seconds_[k].first);
+    writers_[k]->save(out);
+  }
+}
+
+void RunOutputs::restore(ArchiveReader& in) {
+  if (in.get<std::uint64_t>("writer count") != writers_.size())
+    in.fail("output writers", "the checkpoint has other output writers than this run");
+  for (std::size_t k = 0; k < writers_.size(); ++k) {
+    if (in.get_string("writer name", 256) != seconds_[k].first)
+      in.fail("output writers", "the checkpoint has other output writers than this run");
+    writers_[k]->restore(in);
+  }
 }
 
 }  // namespace cobeam

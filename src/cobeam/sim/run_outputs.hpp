@@ -19,7 +19,8 @@ void prepare_run_folder(const std::filesystem::path& out);
 
 class RunOutputs {
  public:
-  RunOutputs(const std::filesystem::path& out, const RunSettings& settings, const Model& model);
+  /// resuming: the writers open their files at restore(), as a checkpoint left them.
+  RunOutputs(const std::filesystem::path& out, const RunSettings& settings, const Model& model, bool resuming = false);
   bool energy_ledger = false;  // explicit runs that keep the ledger (always with damage)
   bool damage = false;         // explicit runs with a damage criterion
 
@@ -32,6 +33,9 @@ class RunOutputs {
   const std::vector<std::pair<std::string, double>>& seconds() const { return seconds_; }
   /// What the writers record in the results (the slice's plane, ...).
   void record(RunResults& results) const;
+  /// Each writer's place, by name, for a checkpoint.
+  void save(ArchiveWriter& out) const;
+  void restore(ArchiveReader& in);
 
  private:
   std::vector<std::unique_ptr<OutputWriter>> writers_;

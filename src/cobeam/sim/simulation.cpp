@@ -2,7 +2,11 @@
 
 #include <chrono>
 
+#include <fmt/format.h>
+
+#include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
+#include "cobeam/io/checkpoint_file.hpp"
 #include "cobeam/io/summary_json.hpp"
 #include "cobeam/model/memory_footprint.hpp"
 #include "cobeam/sim/boundary_stage.hpp"
@@ -13,6 +17,7 @@
 #include "cobeam/sim/static_stage.hpp"
 
 namespace cobeam {
+namespace fs = std::filesystem;
 namespace {
 
 // The model's own arrays against the process's memory (the rest is set-up left-overs, the packing,
@@ -28,18 +33,47 @@ std::size_t log_memory(const RunModel& built) {
   return rss;
 }
 
+// A fresh run clears the folder and records how it was started; a resumed one first checks, from
+// the checkpoint's header, that it continues this case (before the model is built).
+void open_run_folder(const RunSettings& s, const RunContext& context) {
+  if (!context.resume) {
+    prepare_run_folder(context.out_dir);
+    if (context.origin) write_run_origin(context.out_dir, *context.origin);
+    return;
+  }
+  COBEAM_VERIFY(context.origin, "resuming without the run's origin");
+  if (s.solver != SolverKind::explicit_dynamics)
+    throw UserError("only explicit runs write checkpoints: a static run has nothing to resume");
+  const fs::path file = checkpoint_folder(context.out_dir) / "state.bin";
+  if (!fs::exists(file) && fs::exists(context.out_dir / "summary.json"))
+    throw UserError(fmt::format("the run in '{}' has finished (summary.json): there is nothing to resume",
+                                context.out_dir.string()));
+  const io::CheckpointHeader h = io::read_checkpoint_file(file, true).header;
+  if (h.case_hash != case_hash(context.resolved_case))
+    throw UserError(fmt::format("checkpoint '{}' belongs to another case: the case file '{}' or its --set values "
+                                "have changed since the run started; restore them, or start the run again",
+                                file.string(), context.origin->case_file.string()));
+  fs::remove(context.out_dir / "summary.json");
+}
+
+ExplicitContext explicit_context(const RunContext& context) {
+  ExplicitContext e{context.out_dir, std::nullopt, context.resume};
+  if (context.origin) e.case_hash = case_hash(context.resolved_case);
+  return e;
+}
+
 }  // namespace
 
 RunResults run_simulation(const RunSettings& s, const RunContext& context) {
   const auto start = std::chrono::steady_clock::now();
-  prepare_run_folder(context.out_dir);
+  open_run_folder(s, context);
   RunModel built = build_run_model(s);
   RunBoundary boundary = set_up_boundaries(s, built.model);
-  RunOutputs outputs(context.out_dir, s, built.model);
+  RunOutputs outputs(context.out_dir, s, built.model, context.resume);
   const std::size_t rss_before_loop = log_memory(built);
   SolveOutcome outcome = s.solver == SolverKind::static_equilibrium
                              ? solve_static_increments(s, built.model, boundary, outputs)
-                             : solve_explicit(s, built.model, boundary, outputs, context.out_dir);
+                             : solve_explicit(s, built.model, boundary, outputs, explicit_context(context));
   RunResults results = collect_results(s, built, boundary, std::move(outcome));
   outputs.record(results);  // what the writers wrote (the slice's plane)
   results.rss_before_loop_bytes = rss_before_loop;
@@ -47,6 +81,7 @@ RunResults run_simulation(const RunSettings& s, const RunContext& context) {
   results.resolved_case = context.resolved_case;
   results.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   io::write_summary(context.out_dir / "summary.json", results);
+  fs::remove(checkpoint_folder(context.out_dir) / "state.bin");  // the run is complete: nothing to resume
   return results;
 }
 

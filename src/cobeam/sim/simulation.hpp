@@ -3,11 +3,13 @@
 // the model, its regions and constraints, the outputs, the solver with its temperature field,
 // the results, and summary.json.
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "cobeam/io/run_results.hpp"
 #include "cobeam/io/run_settings.hpp"
+#include "cobeam/sim/checkpoint.hpp"
 
 namespace cobeam {
 
@@ -16,6 +18,10 @@ struct RunContext {
   std::filesystem::path out_dir;  // created; an earlier run's results in it are removed first
   nlohmann::json resolved_case;   // the input with every default applied, copied into summary.json
   nlohmann::json calibration;     // the record of an automatic calibration, or null
+  // How the run was started (the command line fills it): with it an explicit run writes
+  // checkpoints and can be resumed; without it (sweeps, tests) it writes none.
+  std::optional<RunOrigin> origin;
+  bool resume = false;  // continue the folder's checkpoint instead of starting
 };
 
 RunResults run_simulation(const RunSettings& settings, const RunContext& context);

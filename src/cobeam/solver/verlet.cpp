@@ -153,6 +153,31 @@ void VerletIntegrator::step(bool observed_after) {
     finish_loads<2>(true);
 }
 
+void VerletIntegrator::save(ArchiveWriter& out) const {
+  COBEAM_VERIFY(!kicked_ahead_, "a checkpoint after a step(false)");
+  out.put(steps_);
+  out.put(time_);
+  out.put(ledger_);
+  out.put<std::uint8_t>(last_temperature_.uniform());
+  if (last_temperature_.uniform())
+    out.put(last_temperature_.uniform_value());
+  else
+    out.put(last_temperature_.per_particle());
+}
+
+void VerletIntegrator::restore(ArchiveReader& in) {
+  steps_ = in.get<std::int64_t>("integrator step");
+  time_ = in.get<double>("integrator time");
+  if (time_ != static_cast<double>(steps_) * dt_)
+    in.fail("integrator time", "the checkpoint's time is not its step count times this run's time step");
+  ledger_ = in.get<EnergyLedger>("energy ledger");
+  if (in.get<std::uint8_t>("temperature field kind"))
+    last_temperature_.set_uniform(in.get<double>("temperature field"));
+  else
+    last_temperature_.set_per_particle(in.get_vector<double>("temperature field", model_.particles.size()));
+  kicked_ahead_ = false;
+}
+
 double VerletIntegrator::elastic_energy() {
   // At the state of the last evaluation the springs change nothing; the books are kept anyway.
   evaluate_bonds({true});

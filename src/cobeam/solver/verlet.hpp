@@ -11,6 +11,7 @@
 #include <functional>
 #include <memory>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/core/piecewise_linear.hpp"
 #include "cobeam/model/model.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
@@ -54,6 +55,11 @@ class VerletIntegrator {
   /// the same bits. The velocities are left half a step ahead until a step(true).
   void step(bool observed_after = true);
   bool kicked_ahead() const { return kicked_ahead_; }
+  /// The integrator's own state for a checkpoint: time, steps, ledger and the field of the last
+  /// force evaluation. Only after a step(true) (or initialise), when nothing is kicked ahead.
+  void save(ArchiveWriter& out) const;
+  /// Takes a saved state back, in place of initialise(); the particles' state is restored apart.
+  void restore(ArchiveReader& in);
   /// Recomputes bond loads with energies at the current state (for output; does not advance).
   double elastic_energy();
   double kinetic_energy() const;

@@ -1,0 +1,22 @@
+#pragma once
+// Ctrl-C (SIGINT) and SIGTERM during a run's time loop: while an InterruptGuard lives, the first
+// such signal only raises a flag, which the loop reads after each step (it then writes a
+// checkpoint and stops); the handler also restores the default action, so a second signal stops
+// the process at once, as usual.
+namespace cobeam {
+
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+};
+
+/// The signal that asked to stop (0: none yet).
+int interrupt_signal();
+/// Raises the flag as a signal would (tests, and a step budget such as --stop-at-step).
+void request_interrupt(int signal_number);
+void clear_interrupt();
+
+}  // namespace cobeam
