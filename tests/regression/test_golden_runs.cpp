@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/shell.hpp"
+#include "support/volatile_keys.hpp"
 
 namespace {
 
@@ -57,32 +58,6 @@ std::vector<GoldenCase> read_cases() {
   return cases;
 }
 
-std::vector<std::vector<std::string>> read_volatile_patterns() {
-  std::vector<std::vector<std::string>> patterns;
-  std::ifstream in(kGolden / "volatile_keys.txt");
-  for (std::string line; std::getline(in, line);) {
-    line = trim(line);
-    if (line.empty() || line[0] != '/') continue;
-    std::vector<std::string> segments;
-    std::stringstream s(line.substr(1));
-    for (std::string seg; std::getline(s, seg, '/');) segments.push_back(seg);
-    patterns.push_back(segments);
-  }
-  return patterns;
-}
-
-bool is_volatile(const std::string& pointer, const std::vector<std::vector<std::string>>& patterns) {
-  std::vector<std::string> path;
-  std::stringstream s(pointer.substr(1));
-  for (std::string seg; std::getline(s, seg, '/');) path.push_back(seg);
-  return std::any_of(patterns.begin(), patterns.end(), [&](const auto& p) {
-    if (p.size() > path.size()) return false;
-    for (std::size_t k = 0; k < p.size(); ++k)
-      if (p[k] != "*" && p[k] != path[k]) return false;
-    return true;
-  });
-}
-
 bool close(double value, double golden, double scale) {
   if (std::isnan(golden)) return std::isnan(value);
   return std::abs(value - golden) <= kTolerance * std::max(std::abs(golden), scale);
@@ -90,10 +65,10 @@ bool close(double value, double golden, double scale) {
 
 // Every stored value of summary.json, by JSON pointer, is in the run's with the same value.
 void compare_summaries(const nlohmann::json& run, const nlohmann::json& golden) {
-  const auto patterns = read_volatile_patterns();
+  const auto patterns = cobeam::test::read_volatile_keys();
   const nlohmann::json flat = run.flatten(), stored = golden.flatten();
   for (const auto& [pointer, expected] : stored.items()) {
-    if (is_volatile(pointer, patterns)) continue;
+    if (cobeam::test::is_volatile(pointer, patterns)) continue;
     ASSERT_TRUE(flat.contains(pointer)) << "summary.json has no " << pointer;
     const nlohmann::json& got = flat[pointer];
     if (expected.is_number() && got.is_number())
