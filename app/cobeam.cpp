@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -172,8 +173,13 @@ void print_packing_stats(const cobeam::Packing& packing, double gap_tolerance) {
   const cobeam::PackingStats st = cobeam::packing_stats(packing, gap_tolerance);
   fmt::print("{} particles in [{:g}, {:g}] x [{:g}, {:g}] x [{:g}, {:g}] m\n", st.particles, packing.box.lo.x(),
              packing.box.hi.x(), packing.box.lo.y(), packing.box.hi.y(), packing.box.lo.z(), packing.box.hi.z());
-  fmt::print("packing fraction {:.4f} overall, {:.4f} in the bulk (centres deeper than {:.3g} m)\n",
-             st.packing_fraction, st.bulk_packing_fraction, st.surface_depth);
+  if (std::isfinite(st.bulk_packing_fraction))
+    fmt::print("packing fraction {:.4f} overall, {:.4f} in the bulk ({} centres deeper than {:.3g} m)\n",
+               st.packing_fraction, st.bulk_packing_fraction, st.bulk_particles, st.surface_depth);
+  else
+    fmt::print("packing fraction {:.4f} overall; the bulk's is not measured: {} centres lie deeper than {:.3g} m, "
+               "fewer than the {} it needs\n",
+               st.packing_fraction, st.bulk_particles, st.surface_depth, cobeam::PackingStats::min_bulk_particles);
   fmt::print("radius mean {:.4g} m, min {:.4g}, max {:.4g}, std/mean {:.3f}\n", st.radius_mean, st.radius_min,
              st.radius_max, st.radius_std / st.radius_mean);
   fmt::print(
@@ -241,6 +247,26 @@ int tensile_command(const RunArgs& a) {
       packing.size(), m.mean_youngs_modulus(), m.youngs_modulus.x(), m.youngs_modulus.y(), m.youngs_modulus.z(),
       m.mean_poisson_ratio(), m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z(), seconds);
   return 0;
+}
+
+// A number option that must be finite and above `min` (or at least `min` when `inclusive`).
+CLI::Validator finite_number(double min, bool inclusive) {
+  const std::string bound = fmt::format("{} {:g}", inclusive ? ">=" : ">", min);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        std::size_t used = 0;
+        double v = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != text.size()) return fmt::format("'{}' is not a number", text);
+        if (!std::isfinite(v) || (inclusive ? v < min : v <= min))
+          return fmt::format("must be a finite number {}, not {}", bound, text);
+        return {};
+      },
+      "NUMBER " + bound);
 }
 
 }  // namespace
@@ -320,8 +346,10 @@ int main(int argc, char** argv) {
   CLI::App* info_cmd = app.add_subcommand("info", "Statistics of a packing file");
   info_cmd->add_option("packing", info_file, "Packing file")->required();
   info_cmd->add_option("--gap-tolerance", info_bonding.gap_tolerance, "Gap tolerance in mean diameters")
-      ->capture_default_str();
-  info_cmd->add_option("--coordination", info_coordination, "Target coordination (sets the gap tolerance)");
+      ->capture_default_str()
+      ->check(finite_number(0.0, true));
+  info_cmd->add_option("--coordination", info_coordination, "Target coordination (sets the gap tolerance)")
+      ->check(finite_number(0.0, false));
 
   CLI::App* schema_cmd = app.add_subcommand(
       "schema", "Print every case key (type, unit, default, range) as the Markdown of docs/input.md");

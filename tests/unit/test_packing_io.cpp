@@ -79,13 +79,40 @@ TEST(PackingIo, BinaryRoundTripIsExactAndFormatIsDetected) {
     EXPECT_EQ(q.centre[k], p.centre[k]);
     EXPECT_EQ(q.radius[k], p.radius[k]);
   }
-  // Truncated: the error says how far it got.
+  // Truncated: the error says how many particles the file holds, before reading them.
   fs::resize_file(file, fs::file_size(file) - 16);
   try {
     read_packing(file.string());
     FAIL() << "expected a UserError";
   } catch (const UserError& e) {
-    EXPECT_NE(std::string(e.what()).find("the file ends after"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(32 bytes each: " + std::to_string(p.size() - 1) + " particles)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A count field no file could hold (2^62) is refused from the file's size, before anything is
+// allocated for it (this was a std::bad_alloc, exit 3).
+TEST(PackingIo, AHugeParticleCountIsRefusedBeforeAllocation) {
+  const fs::path file = fs::temp_directory_path() / "cobeam_packing_huge_count.cbp";
+  {
+    std::ofstream out(file, std::ios::binary);
+    const std::uint32_t version = 1, reserved = 0;
+    const std::uint64_t count = std::uint64_t{1} << 62;
+    const double box[6] = {0, 0, 0, 1, 1, 1}, particle[4] = {0.5, 0.5, 0.5, 0.1};
+    out.write("COBEAMPK", 8);
+    out.write(reinterpret_cast<const char*>(&version), 4);
+    out.write(reinterpret_cast<const char*>(&reserved), 4);
+    out.write(reinterpret_cast<const char*>(&count), 8);
+    out.write(reinterpret_cast<const char*>(box), sizeof box);
+    for (int k = 0; k < 2; ++k) out.write(reinterpret_cast<const char*>(particle), sizeof particle);
+  }
+  try {
+    read_packing(file.string());
+    FAIL() << "expected a UserError";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("the header says 4611686018427387904 particles"), std::string::npos)
+        << e.what();
   }
 }
 

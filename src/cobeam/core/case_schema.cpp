@@ -194,8 +194,15 @@ std::string expected_text(const Entry& e) {
 
 std::string found_text(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string:
-      return "string " + quote(n.as_string()->get());
+    case toml::node_type::string: {
+      // A long value (a 300-digit number that no integer holds) is shown by its ends and length.
+      const std::string_view s = n.as_string()->get();
+      if (s.size() <= 40) return "string " + quote(s);
+      const bool digits = s.find_first_not_of("+-0123456789") == std::string_view::npos;
+      return fmt::format("{} {}...{} ({} characters{})", digits ? "a number too large for an integer," : "string",
+                         quote(s.substr(0, 16)), quote(s.substr(s.size() - 8)), s.size(),
+                         digits ? "; write it with an exponent, e.g. 1e300" : "");
+    }
     case toml::node_type::integer:
       return fmt::format("integer {}", n.as_integer()->get());
     case toml::node_type::floating_point:
@@ -957,6 +964,11 @@ struct ConfigBuilder {
   bool from_override(std::string_view path) const {
     for (const std::string& o : override_paths) {
       if (path == o || (path.size() > o.size() && path.starts_with(o) && path[o.size()] == '.'))
+        return true;
+      // An array one element of which was set (--set packing.box.3=...): its problems are the
+      // override's.
+      if (o.size() > path.size() + 1 && o.starts_with(path) && o[path.size()] == '.' &&
+          o.find_first_not_of("0123456789", path.size() + 1) == std::string::npos)
         return true;
     }
     return false;

@@ -36,16 +36,18 @@ void add_bonding_and_phase_keys(Schema& s) {
                "that of the packing (model particle k = packing particle k, less the unbonded ones)")
             .default_value("morton"));
   // [materials.NAME] and [phases]
-  s.add(real("materials.*.density", "kg/m^3", "Density of the continuum material").required().positive());
+  // Ranges that hold every solid (aerogels to osmium, gels to diamond and beyond), so that an input
+  // off by many orders of magnitude is refused here, not as an overflow in the time step.
+  s.add(real("materials.*.density", "kg/m^3", "Density of the continuum material").required().range(1e-2, 1e6));
   s.add(real("materials.*.youngs_modulus_micro", "Pa",
              "E_mu: Young's modulus of the beams (required by run; found by calibrate)")
             .optional()
-            .positive());
+            .range(1.0, 1e15));
   s.add(real("materials.*.radius_ratio", "",
              "r_mu: beam radius a = r_mu (R_i + R_j)/2 (paper eq. 1; required by run; found by calibrate)")
             .optional()
             .range_open_closed(0.0, 2.0));
-  s.add(real("materials.*.youngs_modulus", "Pa", "Macroscopic E: the calibration target").optional().positive());
+  s.add(real("materials.*.youngs_modulus", "Pa", "Macroscopic E: the calibration target").optional().range(1.0, 1e15));
   s.add(
       real("materials.*.poisson_ratio", "", "Macroscopic nu: the calibration target").optional().range_open(-1.0, 0.5));
   s.add(choice("materials.*.calibration", {"none", "auto"},
@@ -56,7 +58,9 @@ void add_bonding_and_phase_keys(Schema& s) {
             .default_value(0.3)
             .range_open(-1.0, 0.5));
   s.add(
-      real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)").required());
+      real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)")
+          .required()
+          .range(-1e-3, 1e-3));
   s.add(string("phases.default",
                "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)")
             .required());

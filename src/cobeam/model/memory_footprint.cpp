@@ -39,6 +39,11 @@ std::size_t peak_rss_bytes() {
   return static_cast<std::size_t>(u.ru_maxrss) * 1024;  // Linux reports KiB
 }
 
+std::size_t physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+  return pages > 0 && size > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(size) : 0;
+}
+
 std::size_t current_rss_bytes() {
   std::ifstream statm("/proc/self/statm");
   std::size_t total_pages = 0, resident_pages = 0;

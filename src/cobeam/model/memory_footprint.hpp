@@ -23,5 +23,7 @@ std::size_t peak_rss_bytes();
 
 /// Current resident set size, bytes (/proc/self/statm; 0 where unavailable).
 std::size_t current_rss_bytes();
+/// The machine's physical memory (0 if unknown).
+std::size_t physical_memory_bytes();
 
 }  // namespace cobeam

@@ -94,7 +94,9 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     partners.clear();
     cells.for_each_near(packing.centre[i], [&](std::size_t j) {
       if (j <= i) return;
-      const double gap = (packing.centre[j] - packing.centre[i]).norm() - packing.radius[i] - packing.radius[j];
+      const double distance = (packing.centre[j] - packing.centre[i]).norm();
+      if (distance == 0) throw_coincident_centres(packing, i, j);
+      const double gap = distance - packing.radius[i] - packing.radius[j];
       if (gap <= options.gap_tolerance) partners.push_back(static_cast<std::uint32_t>(j));
     });
     std::sort(partners.begin(), partners.end());

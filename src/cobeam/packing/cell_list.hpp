@@ -9,6 +9,12 @@
 
 namespace cobeam {
 
+/// Cells per axis of a grid over a box with these edge lengths: cells at least `min_width` wide,
+/// at most 1024 per axis, and at most about max(16 points, 4096) in all, so that a sparse set of
+/// points (a large box, tiny spheres) gets wider cells rather than a grid far larger than itself.
+/// `min_per_axis` (periodic grids: 3) is kept where the box has room for it.
+Eigen::Vector3i grid_dims(const Vec3& length, double min_width, std::size_t points, int min_per_axis = 1);
+
 class CellList {
  public:
   /// `reach` is the largest query distance that for_each_near must cover.

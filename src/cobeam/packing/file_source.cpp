@@ -3,6 +3,8 @@
 #include "cobeam/packing/packing_binary.hpp"
 #include "cobeam/packing/packing_source.hpp"
 
+#include <filesystem>
+
 namespace cobeam {
 namespace {
 
@@ -10,6 +12,12 @@ class FileSource final : public PackingSource {
  public:
   explicit FileSource(std::string file) : file_(std::move(file)) {}
   Packing make(std::string*) const override { return read_packing(file_); }
+  // A binary file's size fixes its count (32 bytes a particle); a text file's lines are of any length.
+  std::size_t particle_estimate() const override {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file_, ec);
+    return !ec && file_.ends_with(".cbp") && size > 64 ? static_cast<std::size_t>((size - 64) / 32) : 0;
+  }
 
  private:
   std::string file_;

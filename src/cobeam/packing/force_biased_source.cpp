@@ -13,6 +13,7 @@ namespace {
 class ForceBiasedSource final : public PackingSource {
  public:
   explicit ForceBiasedSource(FbSettings settings) : settings_(std::move(settings)) {}
+  std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string*) const override {
     FbSettings fb = settings_;
     fb.progress = [target = fb.target_fraction](const FbProgress& pr) {

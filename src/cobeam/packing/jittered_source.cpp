@@ -7,6 +7,9 @@ namespace {
 class JitteredSource final : public PackingSource {
  public:
   JitteredSource(PackingCommon common, double jitter) : common_(common), jitter_(jitter) {}
+  std::size_t particle_estimate() const override {
+    return lattice_site_estimate(common_.box, common_.sites_per_edge);
+  }
   Packing make(std::string*) const override {
     return make_jittered_packing(common_.box, common_.sites_per_edge, jitter_, common_.seed);
   }

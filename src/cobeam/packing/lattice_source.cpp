@@ -9,6 +9,7 @@ class LatticeSource final : public PackingSource {
  public:
   LatticeSource(PackingCommon common, LatticeKind kind) : common_(common), kind_(kind) {}
   Packing make(std::string*) const override { return make_lattice_packing(common_.box, kind_, common_.sites_per_edge); }
+  std::size_t particle_estimate() const override { return lattice_site_estimate(common_.box, common_.sites_per_edge); }
 
  private:
   PackingCommon common_;

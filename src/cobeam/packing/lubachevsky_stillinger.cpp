@@ -20,6 +20,7 @@
 //  * periodic box: positions are wrapped into the box when the region is rebuilt, so they never
 //    stray more than rho from it; a neighbour entry stores the image shift of the partner (-1, 0,
 //    1 box lengths per axis), fixed while both regions stand.
+#include "cobeam/packing/cell_list.hpp"
 #include "cobeam/packing/lubachevsky_stillinger.hpp"
 
 #include <algorithm>
@@ -387,7 +388,10 @@ void Engine::set_up_grid(double max_rho) {
                       "largest final diameter plus one mean radius) per axis; axis {} has room "
                       "for {:.3g}: use more particles or a more cubic box",
                       "xyz"[k], length_[k] / min_width));
-    dims_[k] = static_cast<int>(std::clamp(cells, 1.0, 1024.0));
+  }
+  const Eigen::Vector3i cells = grid_dims(Vec3(length_[0], length_[1], length_[2]), min_width, n_, periodic_ ? 3 : 1);
+  for (int k = 0; k < 3; ++k) {
+    dims_[k] = cells[k];
     width_[k] = length_[k] / dims_[k];
     total *= static_cast<std::size_t>(dims_[k]);
   }
@@ -401,8 +405,9 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
   const double min_width = 2.0 * max_a * s_initial;
   int dims[3];
   double width[3];
+  const Eigen::Vector3i cells = grid_dims(Vec3(length_[0], length_[1], length_[2]), min_width, n_);
   for (int k = 0; k < 3; ++k) {
-    dims[k] = static_cast<int>(std::clamp(std::floor(length_[k] / min_width), 1.0, 1024.0));
+    dims[k] = cells[k];
     width[k] = length_[k] / dims[k];
   }
   const std::size_t n_cells =
@@ -737,8 +742,9 @@ OverlapCheck check_overlaps(const Packing& p, bool periodic) {
   const double reach = 2.0 * p.max_radius();
   int dims[3];
   double width[3];
+  const Eigen::Vector3i grid = grid_dims(size, reach, n, periodic ? 3 : 1);
   for (int k = 0; k < 3; ++k) {
-    dims[k] = static_cast<int>(std::clamp(std::floor(size[k] / reach), 1.0, 1024.0));
+    dims[k] = grid[k];
     if (periodic && dims[k] < 3) dims[k] = 1;  // (cannot happen: the engine needs 3 cells) brute force
     width[k] = size[k] / dims[k];
   }

@@ -15,6 +15,7 @@ namespace {
 class LubachevskyStillingerSource final : public PackingSource {
  public:
   explicit LubachevskyStillingerSource(LsSettings settings) : settings_(std::move(settings)) {}
+  std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string* provenance) const override {
     LsSettings ls = settings_;
     ls.progress = [target = ls.target_fraction, last = LsProgress{}](const LsProgress& pr) mutable {

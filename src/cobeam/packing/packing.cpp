@@ -77,6 +77,12 @@ Packing read_packing_text(const std::string& path) {
   return p;
 }
 
+void throw_coincident_centres(const Packing& p, std::size_t i, std::size_t j) {
+  throw UserError(fmt::format("particles {} and {} of the packing (counted from 0) have the same centre ({:.9g}, "
+                              "{:.9g}, {:.9g}) m: a sphere given twice?",
+                              i, j, p.centre[i].x(), p.centre[i].y(), p.centre[i].z()));
+}
+
 void write_packing_text(const std::string& path, const Packing& p, const std::string& comment) {
   std::ofstream out(path);
   if (!out) throw UserError(fmt::format("cannot write packing file '{}'", path));
@@ -88,7 +94,8 @@ void write_packing_text(const std::string& path, const Packing& p, const std::st
   for (std::size_t k = 0; k < p.size(); ++k)
     out << fmt::format("{:.17g} {:.17g} {:.17g} {:.17g}\n", p.centre[k].x(), p.centre[k].y(), p.centre[k].z(),
                        p.radius[k]);
-  if (!out) throw UserError(fmt::format("error while writing packing file '{}'", path));
+  out.close();  // the last bytes reach the file here: a full disk shows now
+  if (!out) throw UserError(fmt::format("error while writing packing file '{}' (disk full?)", path));
 }
 
 namespace {

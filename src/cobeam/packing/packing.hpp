@@ -21,6 +21,10 @@ struct Packing {
   double max_radius() const;
 };
 
+/// UserError: particles i and j (counted from 0 in the packing's order) share a centre, which no
+/// packing may have (their bond would have no direction).
+[[noreturn]] void throw_coincident_centres(const Packing& packing, std::size_t i, std::size_t j);
+
 /// Reads the text format (docs/packing-format.md): '#' lines are comments or header, the header must
 /// carry "# box xmin ymin zmin xmax ymax zmax", then one "x y z r" line per particle (metres).
 /// Errors name the file and line. Particles outside the box or with r <= 0 are errors.

@@ -47,7 +47,8 @@ void write_packing_binary(const std::string& path, const Packing& p) {
     for (int a = 0; a < 3; ++a) put(out, p.centre[k][a]);
     put(out, p.radius[k]);
   }
-  if (!out) throw UserError(fmt::format("error while writing packing file '{}'", path));
+  out.close();  // the last bytes reach the file here: a full disk shows now
+  if (!out) throw UserError(fmt::format("error while writing packing file '{}' (disk full?)", path));
 }
 
 Packing read_packing_binary(const std::string& path) {
@@ -72,6 +73,15 @@ Packing read_packing_binary(const std::string& path) {
   if (!(p.box.hi.array() > p.box.lo.array()).all())
     throw UserError(fmt::format("{}: box max must exceed box min", path));
   if (n < 2) throw UserError(fmt::format("{}: a packing needs at least two particles", path));
+  // The count must fit the file before anything is allocated for it: 32 bytes a particle.
+  const std::streampos here = in.tellg();
+  in.seekg(0, std::ios::end);
+  const auto rest = static_cast<std::uint64_t>(in.tellg() - here);
+  in.seekg(here);
+  if (n > rest / 32)
+    throw UserError(fmt::format("{}: the header says {} particles, but the file holds {} bytes of particles "
+                                "(32 bytes each: {} particles)",
+                                path, n, rest, rest / 32));
   p.centre.resize(n);
   p.radius.resize(n);
   for (std::uint64_t k = 0; k < n; ++k) {

@@ -18,7 +18,14 @@ class PackingSource {
   virtual ~PackingSource() = default;
   /// Makes the packing; `provenance` (if given) receives a line on how it was made, or nothing.
   virtual Packing make(std::string* provenance) const = 0;
+  /// About how many particles make() gives, known before it runs (0: not known): what the memory
+  /// check before it counts with.
+  virtual std::size_t particle_estimate() const = 0;
 };
+
+/// Lattice sites a box holds with `sites_x` along x (FCC holds more than simple cubic; an upper
+/// estimate for both).
+std::size_t lattice_site_estimate(const Box& box, int sites_x);
 using PackingSourcePtr = std::shared_ptr<const PackingSource>;
 
 /// The keys every generator shares: the box and the seed (and the lattice's sites per edge).

@@ -1,5 +1,9 @@
 #include "cobeam/packing/packing_source.hpp"
 
+#include <cmath>
+
+#include "cobeam/model/memory_footprint.hpp"
+
 #include <fmt/format.h>
 
 namespace cobeam {
@@ -20,6 +24,11 @@ const ComponentTable<PackingSourcePtr>& packing_sources() {
       ComponentTable<PackingSourcePtr>::OtherKeys::warn);
   return table;
 }
+
+namespace {
+// The sizes cobeam models: from a tenth of a micrometre to ten kilometres.
+constexpr double kMinLength = 1e-7, kMaxLength = 1e4;  // m
+}  // namespace
 
 void declare_packing_keys(config::Schema& s) {
   using namespace config;
@@ -51,6 +60,9 @@ PackingSettings read_packing_settings(const config::Config& c, config::Problems&
   s.common = read_packing_common(c);
   if (!(s.common.box.hi.array() > s.common.box.lo.array()).all())
     problems.add(c.where("packing.box"), "packing.box", "each max must exceed its min (xmin ymin zmin xmax ymax zmax)");
+  else if (!(s.common.box.size().array() >= kMinLength).all() || !(s.common.box.size().array() <= kMaxLength).all())
+    problems.add(c.where("packing.box"), "packing.box",
+                 fmt::format("each edge must be between {:g} and {:g} m", kMinLength, kMaxLength));
   // Unlike the generators' keys (a warning, from the table), a file given with a generator is an
   // error: the case then almost surely lacks packing.source = "file".
   if (s.source_name != "file" && c.has("packing.file"))
@@ -60,9 +72,40 @@ PackingSettings read_packing_settings(const config::Config& c, config::Problems&
   return s;
 }
 
+std::size_t lattice_site_estimate(const Box& box, int sites_x) {
+  // Spacing at least the FCC layer spacing, sqrt2 R with 2R = L_x / sites_x, on every axis.
+  const Vec3 size = box.size();
+  const double spacing = size.x() / static_cast<double>(sites_x) / std::sqrt(2.0);
+  double sites = 1;
+  for (int a = 0; a < 3; ++a) sites *= std::floor(size[a] / spacing) + 1;
+  return static_cast<std::size_t>(std::min(sites, 1e18));
+}
+
+namespace {
+// What a run holds per particle at its peak, about: the model (about 0.75 kB with its bonds at
+// coordination 6), the packing and the set-up's temporaries.
+constexpr double kRunBytesPerParticle = 1500;
+
+// UserError, before anything is allocated, when the packing's run would not fit the machine.
+void check_memory(const PackingSource& source) {
+  const double particles = static_cast<double>(source.particle_estimate());
+  const double need = particles * kRunBytesPerParticle, have = static_cast<double>(physical_memory_bytes());
+  if (have > 0 && need > 0.9 * have)
+    throw UserError(fmt::format("the packing would have about {:.3g} particles; a run of that size needs about "
+                                "{:.3g} GiB (about {:.1f} kB a particle) and this machine has {:.3g} GiB",
+                                particles, need / 1073741824.0, kRunBytesPerParticle / 1000.0, have / 1073741824.0));
+}
+}  // namespace
+
 Packing make_packing(const PackingSettings& settings, std::string* provenance) {
   COBEAM_VERIFY(settings.source != nullptr, "no packing source");
-  return settings.source->make(provenance);
+  check_memory(*settings.source);
+  Packing p = settings.source->make(provenance);
+  const double r = p.mean_radius();
+  if (!(r >= 0.5 * kMinLength && r <= 0.5 * kMaxLength))
+    throw UserError(fmt::format("the packing's mean radius is {:g} m: cobeam models spheres between {:g} and {:g} m",
+                                r, 0.5 * kMinLength, 0.5 * kMaxLength));
+  return p;
 }
 
 namespace {

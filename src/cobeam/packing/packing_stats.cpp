@@ -9,6 +9,8 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/cell_list.hpp"
 
+#include <limits>
+
 namespace cobeam {
 namespace {
 
@@ -19,7 +21,9 @@ void for_each_pair(const Packing& p, double max_gap, F&& f) {
   for (std::size_t i = 0; i < p.size(); ++i)
     cells.for_each_near(p.centre[i], [&](std::size_t j) {
       if (j <= i) return;
-      const double gap = (p.centre[j] - p.centre[i]).norm() - p.radius[i] - p.radius[j];
+      const double distance = (p.centre[j] - p.centre[i]).norm();
+      if (distance == 0) throw_coincident_centres(p, i, j);
+      const double gap = distance - p.radius[i] - p.radius[j];
       if (gap <= max_gap) f(i, j, gap);
     });
 }
@@ -85,10 +89,11 @@ PackingStats packing_stats(const Packing& p, double gap_tolerance) {
     }
   }
   const Vec3 inner = (hi - lo).cwiseMax(0.0);
-  if (bulk > 0 && inner.prod() > 0) {
-    s.bulk_packing_fraction = bulk_volume / inner.prod();
-    s.bulk_coordination = bulk_degree / static_cast<double>(bulk);
-  }
+  s.bulk_particles = bulk;
+  s.bulk_packing_fraction = bulk >= PackingStats::min_bulk_particles && inner.prod() > 0
+                                ? bulk_volume / inner.prod()
+                                : std::numeric_limits<double>::quiet_NaN();
+  if (bulk > 0) s.bulk_coordination = bulk_degree / static_cast<double>(bulk);
   if (n > bulk) s.surface_coordination = surface_degree / static_cast<double>(n - bulk);
   return s;
 }

@@ -17,7 +17,12 @@ double gap_tolerance_for_coordination(const Packing& packing, double coordinatio
 struct PackingStats {
   std::size_t particles = 0;
   double packing_fraction = 0;
-  double bulk_packing_fraction = 0;     // of the box shrunk by `surface_depth` on every side
+  // Of the box shrunk by `surface_depth` on every side: the volume of the spheres whose centres lie
+  // in it over its volume, an estimate that is unbiased but noisy in a small region. NaN when the
+  // region holds fewer than min_bulk_particles centres (a small or sparse packing).
+  double bulk_packing_fraction = 0;
+  std::size_t bulk_particles = 0;
+  static constexpr std::size_t min_bulk_particles = 100;
   double surface_depth = 0;             // m: two mean diameters
   double radius_mean = 0, radius_min = 0, radius_max = 0, radius_std = 0;
   double coordination = 0, bulk_coordination = 0, surface_coordination = 0;  // at the gap tolerance

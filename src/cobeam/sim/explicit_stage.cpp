@@ -26,9 +26,12 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// dt from the critical estimate (or the case's, refused above the estimate unless allowed), and
-// the number of steps (--max-steps may truncate it).
-ExplicitRun choose_time_step(const RunSettings& s, Model& model) {
+// The largest step count a run may plan: at a million steps a second, more than ten days.
+constexpr double kMaxSteps = 1e12;
+
+}  // namespace
+
+ExplicitRun plan_explicit_run(const RunSettings& s, Model& model) {
   ExplicitRun e;
   e.estimate = estimate_critical_time_step(model, s.power_iterations);
   e.dt = s.dt.value_or(s.safety_factor * e.estimate.critical);
@@ -38,10 +41,17 @@ ExplicitRun choose_time_step(const RunSettings& s, Model& model) {
                     "(2 / omega_max by power iteration); use a smaller dt, dt = \"auto\", "
                     "or set dynamics.allow_unstable_dt = true to accept the risk",
                     *s.dt, e.estimate.critical));
-  e.planned_steps = s.steps > 0 ? s.steps : static_cast<std::int64_t>(std::ceil(s.duration / e.dt - 1e-9));
+  const double steps = s.steps > 0 ? static_cast<double>(s.steps) : std::ceil(s.duration / e.dt - 1e-9);
+  if (!(steps <= kMaxSteps))
+    throw UserError(fmt::format("dynamics.duration = {:g} s is {:.3g} time steps of {:.4g} s, more than the {:g} a "
+                                "run may plan: shorten it, or check the time step's inputs (density, stiffness)",
+                                s.duration, steps, e.dt, kMaxSteps));
+  e.planned_steps = static_cast<std::int64_t>(steps);
   e.truncated = s.max_steps > 0 && s.max_steps < e.planned_steps;
   return e;
 }
+
+namespace {
 
 // Logs the damage counts when they changed since the last row.
 void log_damage_change(const DamageCounts& c, DamageCounts& logged, std::int64_t step, double temperature) {
@@ -209,10 +219,10 @@ struct Integration {
 }  // namespace
 
 SolveOutcome solve_explicit(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs,
-                            const ExplicitContext& context) {
+                            const ExplicitRun& plan, const ExplicitContext& context) {
   const auto start = Clock::now();
   SolveOutcome o;
-  ExplicitRun& e = o.explicit_run.emplace(choose_time_step(s, model));
+  ExplicitRun& e = o.explicit_run.emplace(plan);
   o.steps = e.truncated ? s.max_steps : e.planned_steps;
   if (e.truncated)
     log::warn("--max-steps {}: stopping after {} of the {} planned steps", s.max_steps, o.steps, e.planned_steps);

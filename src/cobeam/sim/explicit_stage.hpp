@@ -20,7 +20,12 @@ struct ExplicitContext {
   bool resume = false;                     // from the folder's checkpoint, not from the start
 };
 
+/// dt from the critical estimate (or the case's, refused above the estimate unless allowed) and
+/// the number of steps (--max-steps may truncate it); UserError for a step count that cannot run.
+/// Before anything is written: the loop's plan.
+ExplicitRun plan_explicit_run(const RunSettings& settings, Model& model);
+
 SolveOutcome solve_explicit(const RunSettings& settings, Model& model, RunBoundary& boundary, RunOutputs& outputs,
-                            const ExplicitContext& context);
+                            const ExplicitRun& plan, const ExplicitContext& context);
 
 }  // namespace cobeam

@@ -33,14 +33,15 @@ std::size_t log_memory(const RunModel& built) {
   return rss;
 }
 
-// A fresh run clears the folder and records how it was started; a resumed one first checks, from
-// the checkpoint's header, that it continues this case (before the model is built).
-void open_run_folder(const RunSettings& s, const RunContext& context) {
-  if (!context.resume) {
-    prepare_run_folder(context.out_dir);
-    if (context.origin) write_run_origin(context.out_dir, *context.origin);
-    return;
-  }
+// A new run clears the folder of an earlier run's results and records how it was started.
+void start_run_folder(const RunContext& context) {
+  prepare_run_folder(context.out_dir);
+  if (context.origin) write_run_origin(context.out_dir, *context.origin);
+}
+
+// A resumed run first checks, from the checkpoint's header, that it continues this case (before
+// the model is built).
+void check_resumable(const RunSettings& s, const RunContext& context) {
   COBEAM_VERIFY(context.origin, "resuming without the run's origin");
   if (s.solver != SolverKind::explicit_dynamics)
     throw UserError("only explicit runs write checkpoints: a static run has nothing to resume");
@@ -66,14 +67,17 @@ ExplicitContext explicit_context(const RunContext& context) {
 
 RunResults run_simulation(const RunSettings& s, const RunContext& context) {
   const auto start = std::chrono::steady_clock::now();
-  open_run_folder(s, context);
+  if (context.resume) check_resumable(s, context);
   RunModel built = build_run_model(s);
   RunBoundary boundary = set_up_boundaries(s, built.model);
+  std::optional<ExplicitRun> plan;
+  if (s.solver == SolverKind::explicit_dynamics) plan = plan_explicit_run(s, built.model);
+  if (!context.resume) start_run_folder(context);  // every input check has passed: now the folder
   RunOutputs outputs(context.out_dir, s, built.model, context.resume);
   const std::size_t rss_before_loop = log_memory(built);
   SolveOutcome outcome = s.solver == SolverKind::static_equilibrium
                              ? solve_static_increments(s, built.model, boundary, outputs)
-                             : solve_explicit(s, built.model, boundary, outputs, explicit_context(context));
+                             : solve_explicit(s, built.model, boundary, outputs, *plan, explicit_context(context));
   RunResults results = collect_results(s, built, boundary, std::move(outcome));
   outputs.record(results);  // what the writers wrote (the slice's plane)
   results.rss_before_loop_bytes = rss_before_loop;

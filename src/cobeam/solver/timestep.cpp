@@ -1,6 +1,8 @@
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/solver/timestep.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -37,6 +39,15 @@ void loads_at(Model& m, const Particles& reference, const Mode& mode, double h, 
 
 }  // namespace
 
+namespace {
+[[noreturn]] void throw_unusable_stiffness(double ratio_min, double ratio_max) {
+  throw UserError(fmt::format("the critical time step cannot be estimated: the bonds' stiffness over the particles' "
+                              "mass, k_n / m, runs from {:.3g} to {:.3g} 1/s^2, beyond what the arithmetic holds; "
+                              "check materials.*.density, youngs_modulus_micro and the packing's size",
+                              ratio_min, ratio_max));
+}
+}  // namespace
+
 TimeStepEstimate estimate_critical_time_step(Model& m, int iterations, std::uint64_t seed) {
   const Particles& p = m.particles;
   const std::size_t n = p.size();
@@ -52,6 +63,16 @@ TimeStepEstimate estimate_critical_time_step(Model& m, int iterations, std::uint
   for (std::size_t k = 0; k < n; ++k)
     if (kmax[k] > 0) est.characteristic = std::min(est.characteristic, std::sqrt(p.mass[k] / kmax[k]));
   if (m.bonds.size() == 0) return est;
+  // Inputs far outside any solid (a density of 1e150, a modulus of 1e-200) overflow or underflow
+  // K/M: say so rather than iterate on infinities.
+  double ratio_min = std::numeric_limits<double>::infinity(), ratio_max = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (kmax[k] > 0) {
+      const double r = kmax[k] / p.mass[k];
+      ratio_min = std::min(ratio_min, r), ratio_max = std::max(ratio_max, r);
+    }
+  if (!(ratio_max < 1e200 && ratio_min > 1e-200) || !std::isfinite(p.mean_radius()) || !(p.mean_radius() > 1e-150))
+    throw_unusable_stiffness(ratio_min, ratio_max);
 
   const double r_mean = p.mean_radius();
 
@@ -72,7 +93,7 @@ TimeStepEstimate estimate_critical_time_step(Model& m, int iterations, std::uint
     // Scale so the largest translation is 1e-7 R: linear regime, far above round-off.
     double vmax = 0;
     for (std::size_t k = 0; k < n; ++k) vmax = std::max({vmax, v.u[k].norm(), v.theta[k].norm() * p.radius[k]});
-    COBEAM_VERIFY(vmax > 0, "power iteration collapsed");
+    if (!(vmax > 0) || !std::isfinite(vmax)) throw_unusable_stiffness(ratio_min, ratio_max);
     const double h = 1e-7 * r_mean / vmax;
     loads_at(m, p, v, h, work);
     Mode w{std::vector<Vec3>(n), std::vector<Vec3>(n)};  // w = M^-1 K v
@@ -98,6 +119,7 @@ TimeStepEstimate estimate_critical_time_step(Model& m, int iterations, std::uint
   }
   est.omega_max = std::sqrt(std::max(lambda, 0.0));
   est.critical = est.omega_max > 0 ? 2.0 / est.omega_max : std::numeric_limits<double>::infinity();
+  if (!std::isfinite(lambda) || !(est.critical > 0)) throw_unusable_stiffness(ratio_min, ratio_max);
   return est;
 }
 

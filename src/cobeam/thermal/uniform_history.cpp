@@ -48,7 +48,9 @@ TemperatureSourceMaker step_ramp_maker(StepRamp r) {
 
 void declare_keys(config::Schema& s, const std::string& t) {
   using namespace config;
-  s.add(real(t + ".ramp_to", "K", "Ramp: final temperature change, then held").optional());
+  // |dT| <= 1e4 K: beyond it no solid is left, and with |alpha| <= 1e-3 1/K the thermal strain
+  // stays finite in the small-strain beam law.
+  s.add(real(t + ".ramp_to", "K", "Ramp: final temperature change, then held").optional().range(-1e4, 1e4));
   s.add(real(t + ".ramp_rate", "K/s", "Ramp: rate (give ramp_rate or ramp_time)").optional().positive());
   s.add(real(t + ".ramp_time", "s", "Ramp: duration (give ramp_rate or ramp_time)").optional().positive());
   s.add(real(t + ".ramp_per_step", "K/step",
@@ -69,7 +71,15 @@ TemperatureSourceMaker read_keys(const config::Config& c, const std::string& t, 
     problems.add(c.where(t + ".table"), t,
                  "give either a ramp (ramp_to with ramp_rate, ramp_time or ramp_per_step) or a table, not both");
   } else if (c.has(t + ".table")) {
-    if (auto table = read_history(c, t + ".table", problems)) return uniform_temperature_maker(*table);
+    if (auto table = read_history(c, t + ".table", problems)) {
+      for (double dT : table->values())
+        if (!(std::abs(dT) <= 1e4)) {
+          problems.add(c.where(t + ".table"), t + ".table",
+                       fmt::format("a temperature change of {:g} K: the table's values must lie in [-1e4, 1e4] K", dT));
+          break;
+        }
+      return uniform_temperature_maker(*table);
+    }
   } else if (ramp) {
     if (!c.has(t + ".ramp_to")) {
       problems.add(c.where(t), t + ".ramp_to", "a ramp needs temperature.ramp_to");
