@@ -51,12 +51,6 @@ void write_synced(const fs::path& path, std::string_view bytes) {
 
 }  // namespace
 
-std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t h) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < bytes; ++k) h = (h ^ p[k]) * 0x100000001b3ull;
-  return h;
-}
-
 void write_checkpoint_file(const fs::path& path, const CheckpointHeader& h, const std::string& payload) {
   ArchiveWriter w;
   for (char c : magic) w.put(c);

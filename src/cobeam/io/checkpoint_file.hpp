@@ -36,7 +36,4 @@ struct CheckpointContents {
 /// the header alone, unchecked by the checksum (a quick look before the model is built).
 CheckpointContents read_checkpoint_file(const std::filesystem::path& path, bool header_only = false);
 
-/// FNV-1a, 64 bits: the case and model hashes (a fingerprint, not a security measure).
-std::uint64_t fnv1a(const void* data, std::size_t bytes, std::uint64_t seed = 0xcbf29ce484222325ull);
-
 }  // namespace cobeam::io

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cobeam/core/hash.hpp"
 #include "cobeam/model/memory_footprint.hpp"
 
 #include <fmt/format.h>
@@ -108,22 +109,11 @@ Packing make_packing(const PackingSettings& settings, std::string* provenance) {
   return p;
 }
 
-namespace {
-void fnv1a(std::uint64_t& h, const void* data, std::size_t bytes) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t k = 0; k < bytes; ++k) {
-    h ^= p[k];
-    h *= 1099511628211ull;
-  }
-}
-}  // namespace
-
 std::string packing_hash(const Packing& p) {
-  std::uint64_t h = 14695981039346656037ull;
-  fnv1a(h, p.box.lo.data(), 3 * sizeof(double));
-  fnv1a(h, p.box.hi.data(), 3 * sizeof(double));
-  for (const Vec3& c : p.centre) fnv1a(h, c.data(), 3 * sizeof(double));
-  fnv1a(h, p.radius.data(), p.radius.size() * sizeof(double));
+  std::uint64_t h = fnv1a(p.box.lo.data(), 3 * sizeof(double));
+  h = fnv1a(p.box.hi.data(), 3 * sizeof(double), h);
+  for (const Vec3& c : p.centre) h = fnv1a(c.data(), 3 * sizeof(double), h);
+  h = fnv1a(p.radius.data(), p.radius.size() * sizeof(double), h);
   return fmt::format("{:016x}", h);
 }
 

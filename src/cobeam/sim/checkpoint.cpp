@@ -6,6 +6,7 @@
 
 #include "cobeam/core/atomic_file.hpp"
 #include "cobeam/core/error.hpp"
+#include "cobeam/core/hash.hpp"
 #include "cobeam/core/interrupt.hpp"
 #include "cobeam/core/log.hpp"
 
@@ -40,26 +41,26 @@ RunOrigin read_run_origin(const fs::path& out) {
 
 std::uint64_t case_hash(const nlohmann::json& resolved_case) {
   const std::string text = resolved_case.dump();
-  return io::fnv1a(text.data(), text.size());
+  return fnv1a(text.data(), text.size());
 }
 
 namespace {
 template <class T>
 std::uint64_t hash_array(const std::vector<T>& v, std::uint64_t h) {
-  return io::fnv1a(v.data(), v.size() * sizeof(T), h);
+  return fnv1a(v.data(), v.size() * sizeof(T), h);
 }
 }  // namespace
 
 std::uint64_t model_hash(const Model& m) {
   const Particles& p = m.particles;
   const Bonds& b = m.bonds;
-  std::uint64_t h = io::fnv1a(nullptr, 0);
+  std::uint64_t h = fnv1a_seed;
   h = hash_array(p.initial_position, h), h = hash_array(p.radius, h), h = hash_array(p.mass, h);
   h = hash_array(p.inertia, h), h = hash_array(p.phase, h);
   h = hash_array(b.i, h), h = hash_array(b.j, h), h = hash_array(b.rest_length, h), h = hash_array(b.cte, h);
   h = hash_array(b.cte_end_i, h), h = hash_array(b.axial_stiffness, h), h = hash_array(b.bending_stiffness, h);
   h = hash_array(b.torsion_stiffness, h), h = hash_array(b.law, h), h = hash_array(m.springs.bond, h);
-  for (const SpringParameters& s : m.springs.parameters) h = io::fnv1a(&s, sizeof s, h);
+  for (const SpringParameters& s : m.springs.parameters) h = fnv1a(&s, sizeof s, h);
   return h;
 }
 
