@@ -100,10 +100,15 @@ void print_results(const cobeam::RunResults& r, const std::string& out) {
 
 int run_command(const RunArgs& a) {
   apply_common_options(a);
+  const cobeam::log::RunLog run_log;  // DIR/run.log, once the run has its folder
   try {
     print_results(simulate_case(a, a.overrides, a.out, true), a.out);
   } catch (const cobeam::RunInterrupted& e) {
+    cobeam::log::record(std::string("stopped: ") + e.what());
     return report_interrupted(e, a.out);
+  } catch (const std::exception& e) {
+    cobeam::log::record(std::string("error: ") + e.what());
+    throw;
   }
   return 0;
 }
@@ -114,10 +119,15 @@ int resume_command(RunArgs a) {
   const cobeam::RunOrigin origin = cobeam::read_run_origin(a.out);
   a.case_file = origin.case_file.string();
   a.max_steps = origin.max_steps;
+  const cobeam::log::RunLog run_log;
   try {
     print_results(simulate_case(a, origin.overrides, a.out, true, true), a.out);
   } catch (const cobeam::RunInterrupted& e) {
+    cobeam::log::record(std::string("stopped: ") + e.what());
     return report_interrupted(e, a.out);
+  } catch (const std::exception& e) {
+    cobeam::log::record(std::string("error: ") + e.what());
+    throw;
   }
   return 0;
 }

@@ -55,7 +55,7 @@ void expect_same_run(const fs::path& full, const fs::path& resumed) {
   for (const auto& e : fs::recursive_directory_iterator(full)) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), full);
-    if (rel == "summary.json" || *rel.begin() == "checkpoint") continue;
+    if (rel == "summary.json" || rel == "run.log" || *rel.begin() == "checkpoint") continue;  // timings, times
     ASSERT_TRUE(fs::exists(resumed / rel)) << rel << " missing after resume";
     EXPECT_TRUE(slurp(e.path()) == slurp(resumed / rel)) << rel << " differs after resume";
     ++files;
@@ -101,6 +101,16 @@ TEST_P(Resume, StoppedAndResumedGivesTheSameBytesAsUninterrupted) {
     ASSERT_EQ(r.exit_code, last ? 0 : 4) << r.output;
   }
   expect_same_run(full, parts);
+  // run.log: the terminal's lines at the info level though the runs were --quiet, time-stamped,
+  // with every checkpoint, stop and resumption.
+  const std::string log = slurp(parts / "run.log");
+  for (const int stop : c.stops) {
+    EXPECT_NE(log.find("checkpoint after step " + std::to_string(stop) + " "), std::string::npos) << stop;
+    EXPECT_NE(log.find("resuming after step " + std::to_string(stop) + " of"), std::string::npos) << stop;
+  }
+  EXPECT_NE(log.find("stopped: stopped after step"), std::string::npos);
+  EXPECT_NE(log.find("time step: "), std::string::npos);
+  EXPECT_EQ(log.compare(0, 2, "20"), 0) << "a line starts with its date: " << log.substr(0, 40);
 }
 
 INSTANTIATE_TEST_SUITE_P(

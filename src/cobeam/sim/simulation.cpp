@@ -36,6 +36,7 @@ std::size_t log_memory(const RunModel& built) {
 // A new run clears the folder of an earlier run's results and records how it was started.
 void start_run_folder(const RunContext& context) {
   prepare_run_folder(context.out_dir);
+  log::open_run_log(context.out_dir / "run.log", false);
   if (context.origin) write_run_origin(context.out_dir, *context.origin);
 }
 
@@ -55,6 +56,8 @@ void check_resumable(const RunSettings& s, const RunContext& context) {
                                 "have changed since the run started; restore them, or start the run again",
                                 file.string(), context.origin->case_file.string()));
   fs::remove(context.out_dir / "summary.json");
+  log::open_run_log(context.out_dir / "run.log", true);
+  log::info("resuming the run in {}", context.out_dir.string());
 }
 
 ExplicitContext explicit_context(const RunContext& context) {
