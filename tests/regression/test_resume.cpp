@@ -123,6 +123,35 @@ INSTANTIATE_TEST_SUITE_P(
         ResumeCase{"removals", "05_heating_cracks", {1201}}),
     [](const ::testing::TestParamInfo<ResumeCase>& p) { return p.param.name; });
 
+// Checkpoints every 7 steps and every 6 ms of wall clock (the step before each is a step(true)
+// instead of a kicked-ahead one) must not change a bit of the results.
+TEST(ResumeCheckpoints, WritingThemChangesNothing) {
+  const std::string case_file = (kExamples / "06_cooling_debonding" / "case.toml").string();
+  const fs::path plain = fresh("plain"), often = fresh("often");
+  ASSERT_EQ(run("run " + case_file + " --out " + plain.string() + kSmall).exit_code, 0);
+  const ShellResult r = run("run " + case_file + " --out " + often.string() + kSmall +
+                            " --set output.checkpoint_every=7 --set output.checkpoint_minutes=1e-4");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string log = slurp(often / "run.log");
+  EXPECT_NE(log.find("checkpoint after step 1400 "), std::string::npos);
+  // The resolved cases differ in the two keys; the rest must be the same.
+  const auto patterns = cobeam::test::read_volatile_keys();
+  nlohmann::json a = nlohmann::json::parse(slurp(plain / "summary.json")).flatten();
+  nlohmann::json b = nlohmann::json::parse(slurp(often / "summary.json")).flatten();
+  for (auto* j : {&a, &b}) {
+    j->erase("/case/output/checkpoint_every");
+    j->erase("/case/output/checkpoint_minutes");
+  }
+  for (const auto& [pointer, value] : a.items()) {
+    if (!cobeam::test::is_volatile(pointer, patterns)) {
+      EXPECT_EQ(b.value(pointer, nlohmann::json()), value) << pointer;
+    }
+  }
+  for (const char* f : {"series.csv", "particles.pvd", "vtu/particles_000003.vtu", "slices/slice_000002.csv",
+                        "damage/interface_springs.csv", "damage/removals.csv"})
+    EXPECT_TRUE(slurp(plain / f) == slurp(often / f)) << f;
+}
+
 // A real SIGINT in the middle of the loop: the run finishes its step, writes a checkpoint, exits 4.
 TEST(ResumeSignal, CtrlCWritesACheckpointAndTheResumedRunMatches) {
   const std::string case_file = (kExamples / "06_cooling_debonding" / "case.toml").string();
