@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace cobeam::io {
 
@@ -29,7 +30,9 @@ void write_checkpoint_file(const std::filesystem::path& path, const CheckpointHe
 
 struct CheckpointContents {
   CheckpointHeader header;
-  std::string payload;
+  std::string bytes;  // the whole file; the state is a view into it (it is not copied)
+  std::size_t payload_offset = 0, payload_size = 0;
+  std::string_view payload() const { return std::string_view(bytes).substr(payload_offset, payload_size); }
 };
 
 /// Reads and checks the file's integrity (magic, format, version, checksum). header_only: reads

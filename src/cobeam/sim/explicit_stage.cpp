@@ -235,7 +235,7 @@ SolveOutcome solve_explicit(const RunSettings& s, Model& model, RunBoundary& bou
   ExplicitLoop loop(s, model, boundary, outputs, run.integrator, run.damage.get(), checkpoints ? &*checkpoints : nullptr);
   if (context.resume) {
     const io::CheckpointContents c = checkpoints->read();
-    ArchiveReader in(c.payload, (checkpoint_folder(context.out) / "state.bin").string());
+    ArchiveReader in(c.payload(), (checkpoint_folder(context.out) / "state.bin").string());
     loop.restore(in, o, e);
     log::info("resuming after step {} of {} (t = {:.6g} s)", c.header.step, o.steps, c.header.time);
   } else {
