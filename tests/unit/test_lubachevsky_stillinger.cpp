@@ -83,7 +83,7 @@ TEST(LsKinematics, PairContactTimeIsTheFirstRoot) {
   EXPECT_GT(hits, 150);  // 211 of the 2000 random pairs meet with this seed
 }
 
-// The collision rule of METHOD.md section 8: the gap rate u_n - g is reversed exactly (1e-15:
+// The collision rule of docs/theory/packings.md: the gap rate u_n - g is reversed exactly (1e-15:
 // one rounding), each particle takes half of the change (equal masses), and the floor keeps a
 // grazing pair separating.
 TEST(LsKinematics, CollisionReversesTheGapRate) {

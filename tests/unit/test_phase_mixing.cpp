@@ -1,4 +1,4 @@
-// Bonds between two phases take the mixing rules of METHOD.md section 3, and probes average the
+// Bonds between two phases take the mixing rules of docs/theory/composite.md, and probes average the
 // particle stress as section 5 says. Expected values are written out from the formulas, not
 // taken from the code under test.
 #include <gtest/gtest.h>

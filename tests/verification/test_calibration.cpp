@@ -1,4 +1,4 @@
-// Calibration of micro parameters (METHOD.md section 4) on a small jittered packing (~250 particles).
+// Calibration of micro parameters (docs/theory/calibration.md) on a small jittered packing (~250 particles).
 #include <gtest/gtest.h>
 
 #include "cobeam/calibrate/inverse.hpp"

@@ -1,7 +1,7 @@
 // The composite pipeline (phases from geometry, mixed bonds, probes, axial/transverse CTE) on a
 // small cylinder composite whose two phases have different stiffness but the same CTE (c = 1).
 // Then the homothety x -> (1 + alpha dT) x is still an exact equilibrium (every bond's free length
-// grows by the same factor, METHOD.md section 3), so the analytic answer is: zero stress in every
+// grows by the same factor, docs/theory/thermal_expansion.md), so the analytic answer is: zero stress in every
 // particle and CTE = alpha_m on every axis, whatever the stiffness contrast.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Constrained thermal expansion (STYLE.md 4.5, "stress -E alpha dT for 1D fixed ends") on lattices
+// Constrained thermal expansion ("stress -E alpha dT for 1D fixed ends") on lattices
 // whose discrete answer is known in closed form. For a lattice the continuum E is replaced by the
 // discrete stiffness of one bond row: a row of beams of section A = pi a^2 (a = r_mu R) at spacing
 // L0 = 2R carries the force k_n L0 alpha dT = E_mu A alpha dT when its length is held fixed, and

@@ -244,7 +244,7 @@ TEST(StaticSolver, MatchesFullyRelaxedExplicitDynamics) {
 }
 
 // A homogeneous free body heated by dT: the exact equilibrium is the homothety
-// x -> x + alpha dT (x - c) with unchanged orientations (METHOD.md section 3), c fixed by the
+// x -> x + alpha dT (x - c) with unchanged orientations (docs/theory/thermal_expansion.md), c fixed by the
 // solver's gauge (zero mean translation) at the centroid. Only round-off separates the solver's
 // answer from it: measured 1e-11 of the largest displacement and 5e-11 of alpha dT in rotation,
 // tolerance 1e-9. The CTE measured from the face layers is then alpha (measured 5e-13 relative)

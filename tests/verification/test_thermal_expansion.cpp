@@ -1,4 +1,4 @@
-// Free thermal expansion against the analytic answer of METHOD.md section 3 (the constrained
+// Free thermal expansion against the analytic answer of docs/theory/thermal_expansion.md (the constrained
 // cases are in test_constrained_bar.cpp).
 #include <gtest/gtest.h>
 

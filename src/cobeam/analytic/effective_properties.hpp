@@ -2,8 +2,9 @@
 // Closed-form effective properties of two-phase composites with isotropic, linear thermoelastic
 // phases: Hashin-Shtrikman bounds, Levin's CTE relation, the composite cylinder assemblage (CCA) of a
 // unidirectional (UD) fibre composite with the Rosen-Hashin CTE relations, Hill's bounds, and
-// Schapery's estimates. They are the references the composite study (paper section 4.1, METHOD.md
-// section 9.2) is compared with. Pure functions of their arguments: no state, no I/O, no allocation.
+// Schapery's estimates. They are the references the composite study (paper section 4.1,
+// docs/theory/composite_analytic.md) is compared with. Pure functions of their arguments: no
+// state, no I/O, no allocation.
 //
 // Units are SI (Pa, 1/K, volume fractions in [0, 1]). "cte" is always the LINEAR coefficient of
 // thermal expansion. Derivations, assumptions and the map symbol -> function are in

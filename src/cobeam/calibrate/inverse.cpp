@@ -68,7 +68,7 @@ CalibrationResult calibrate_material(const Packing& packing, const Material& mat
   } else if (std::abs(fb) <= o.poisson_tolerance) {
     r = b, f = fb;
   } else {
-    // Start from the affine estimate (METHOD.md section 4) when it lies inside the bracket.
+    // Start from the affine estimate (docs/theory/calibration.md) when it lies inside the bracket.
     const double lambda0 = (1.0 - 4.0 * poisson_target) / (1.0 + poisson_target);
     r = lambda0 > 0 ? std::clamp(std::sqrt(4.0 * lambda0 / 3.0), a, b) : 0.5 * (a + b);
     int side = 0;

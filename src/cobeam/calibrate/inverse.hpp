@@ -1,6 +1,6 @@
 #pragma once
 // Calibration of the micro parameters (E_mu, r_mu) of one material to macroscopic targets (E, nu)
-// on a given packing (METHOD.md section 4): nu depends on r_mu only, so a safeguarded secant search
+// on a given packing (docs/theory/calibration.md): nu depends on r_mu only, so a safeguarded secant search
 // on r_mu meets the nu target; E is linear in E_mu, so one rescale meets the E target exactly.
 #include <string>
 #include <vector>

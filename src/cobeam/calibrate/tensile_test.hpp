@@ -1,5 +1,5 @@
 #pragma once
-// Virtual tensile test on a box sample (METHOD.md section 4, Leclerc's procedure): symmetric faces on
+// Virtual tensile test on a box sample (docs/theory/calibration.md, Leclerc's procedure): symmetric faces on
 // x=0, y=0, z=0, an imposed normal displacement on the loaded axis' max face (strain ~1e-4, ramped),
 // the other two max faces free. Explicit dynamics with local damping relaxes the sample until the
 // residual criterion holds, or the static solver finds the equilibrium directly; then

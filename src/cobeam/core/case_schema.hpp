@@ -1,5 +1,5 @@
 #pragma once
-// Declare, then parse: a generic, schema-driven reader for TOML case files (STYLE.md 4.6).
+// Declare, then parse: a generic, schema-driven reader for TOML case files.
 //
 // A Schema is a list of Entries. Each entry has a dotted key path, a kind, an SI unit (for the
 // docs only), one doc sentence, a requirement (required, optional, or a default value) and

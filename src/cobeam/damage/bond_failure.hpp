@@ -1,5 +1,5 @@
 #pragma once
-// Rankine bond failure (METHOD.md section 6): a beam breaks, alone, when the peak tensile stress
+// Rankine bond failure (docs/theory/damage.md): a beam breaks, alone, when the peak tensile stress
 // of its circular section, F_n/A + (a/I) max(|M_bend,i|, |M_bend,j|), passes the strength of its
 // bond type (F_n tension positive, A = pi a^2, I = pi a^4 / 4). Unlike RDEF no mass is lost.
 #include <cstddef>

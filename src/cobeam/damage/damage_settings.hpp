@@ -1,5 +1,5 @@
 #pragma once
-// What a case asks of the damage models (paper section 4.3, METHOD.md sections 6-7), as plain
+// What a case asks of the damage models (paper section 4.3, docs/theory/damage.md), as plain
 // validated data. io/damage_reader fills it; damage/ and sim/ only read it.
 #include <cstdint>
 #include <optional>

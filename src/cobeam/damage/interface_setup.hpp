@@ -1,6 +1,6 @@
 #pragma once
 // Turns every intact beam joining two phases into a DDZM interface spring (paper section 4.3,
-// METHOD.md section 7) and sets each spring's parameters from the case:
+// docs/theory/damage.md) and sets each spring's parameters from the case:
 //   K0   = the beam's axial stiffness k_n (default) or the given stiffness;
 //   A_s  = tributary area: interface area / number of springs ("auto"), the beam section pi a^2
 //          ("beam"), or a given area;

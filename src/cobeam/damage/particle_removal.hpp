@@ -1,5 +1,5 @@
 #pragma once
-// The stress measure the RDEF criterion reads (METHOD.md section 6): the trace of Zhou's particle
+// The stress measure the RDEF criterion reads (docs/theory/damage.md): the trace of Zhou's particle
 // stress, tr(sigma_i) = (1 / (2 Omega_i)) sum_b d_b . f_b over the particle's intact bonds
 // (d_b = x_j - x_i, f_b = the bond's action on i; both ends see the same product), or a third of
 // it. Only the trace is formed: the bond kernel fills the products d_b . f_b (Bonds::virial,

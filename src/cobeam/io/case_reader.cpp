@@ -66,7 +66,7 @@ void add_bonding_and_phase_keys(Schema& s) {
             .required());
   s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix"},
                "Bonds between two phases: E_mu harmonic mean (series half-beams) or arithmetic mean, with r_mu and "
-               "nu_mu averaged; or all three from the matrix (METHOD.md section 3)")
+               "nu_mu averaged; or all three from the matrix (docs/theory/composite.md)")
             .default_value("harmonic"));
   s.add(choice("phases.mixing.cte", {"series", "arithmetic", "matrix"},
                "Bonds between two phases: alpha = (R_i alpha_i + R_j alpha_j)/(R_i + R_j) (series), the arithmetic "

@@ -1,5 +1,5 @@
 #pragma once
-// Point probes of the Zhou stress field (METHOD.md section 5): the volume-weighted average over the
+// Point probes of the Zhou stress field (docs/theory/composite.md): the volume-weighted average over the
 // live particles whose centres lie within a sphere of radius r_p around the probe point,
 //   sigma(P) = sum Omega_i sigma_i / sum Omega_i,
 // with the number of particles and the (volume-weighted) standard deviation of tr(sigma_i) among

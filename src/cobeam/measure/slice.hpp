@@ -1,5 +1,5 @@
 #pragma once
-// A cutting-plane slab (METHOD.md section 5, the paper's Fig. 7): the particles whose initial centre
+// A cutting-plane slab (docs/theory/composite.md, the paper's Fig. 7): the particles whose initial centre
 // lies within half a thickness of the plane X_axis = position, written as CSV with their in-plane
 // coordinates, phase, alive flag and Zhou stress, for tools/plot_slice.py. Removed particles are
 // kept (alive = 0) so the plot can draw them black.

@@ -1,5 +1,5 @@
 #pragma once
-// Particle stress tensors after Zhou (paper eqs. 8-9, METHOD.md section 5):
+// Particle stress tensors after Zhou (paper eqs. 8-9, docs/theory/composite.md):
 //   sigma_i = 1 / (2 Omega_i) * sum_j sym(r_ij (x) f_ij),  r_ij = x_j - x_i,  f_ij = bond action on i,
 //   Omega_i = V_i / phi (phi: packing fraction of the sample).
 // Both ends of a bond see the same r (x) f (r and f both change sign), so each bond's dyad is

@@ -13,7 +13,7 @@
 namespace cobeam {
 namespace {
 
-// Parameters of a bond between two materials (METHOD.md section 3 defaults): CTE by the
+// Parameters of a bond between two materials (docs/theory/composite.md defaults): CTE by the
 // length-weighted series rule, E_mu by the harmonic mean (series springs), r_mu and nu_mu by the
 // arithmetic mean. For one material these reduce to that material's values.
 // cte_end_i: the part of cte that end i's half carries when the ends' temperatures differ

@@ -11,7 +11,7 @@
 
 namespace cobeam {
 
-/// Parameters of a bond between two phases (METHOD.md section 3; the paper is silent). Stiffness:
+/// Parameters of a bond between two phases (docs/theory/composite.md; the paper is silent). Stiffness:
 /// harmonic mean of E_mu (two half-beams in series, exact for the axial mode), arithmetic mean, or
 /// the matrix's (phase 0) values; r_mu and nu_mu are averaged arithmetically except under `matrix`,
 /// which takes all three from phase 0. CTE: series (radius-weighted, exact for the free length of
@@ -27,7 +27,7 @@ struct ModelBuildOptions {
   double gap_tolerance = 0;  // m; a pair with |x_i - x_j| - (R_i + R_j) <= this is bonded
   double density_scale = 1;  // s_rho: multiplies every mass and inertia (explicit mass scaling)
   // Particle density = material density / packing fraction, so the sample's mass is right
-  // (METHOD.md section 2). If false, the material density is used as the particle density.
+  // (docs/theory/time_integration.md). If false, the material density is used as the particle density.
   bool correct_density_for_packing_fraction = true;
   // Particles with no bond are left out of the model (Model::dropped_unbonded counts them).
   bool drop_unbonded = true;

@@ -1,12 +1,12 @@
 #pragma once
-// Lubachevsky-Stillinger packing generator (METHOD.md section 8): event-driven molecular dynamics of
+// Lubachevsky-Stillinger packing generator (docs/theory/packings.md): event-driven molecular dynamics of
 // hard spheres whose radii grow in time, R_i(t) = a_i (s0 + gamma t), in a box with six flat
 // reflecting walls (or a periodic box). Single-threaded and deterministic: the same settings and
 // seed give the same packing bit for bit (on one build).
 //
 // Units and conventions (internal, dimensionless; the output is in the box's units, metres):
 //  * all particles have the same mass m = 1 (the packing is a geometric product; equal masses keep
-//    the collision rule symmetric, METHOD.md section 8), and kT = 1, so each velocity component has
+//    the collision rule symmetric, docs/theory/packings.md), and kT = 1, so each velocity component has
 //    variance 1: the "thermal speed" v_T = sqrt(kT/m) = 1;
 //  * a_i is the particle's size factor (1 for the unit-size particle, see RadiusDistribution);
 //  * growth_rate = dR/dt of the unit-size particle divided by v_T (the time to grow from R0 to R1

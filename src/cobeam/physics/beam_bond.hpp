@@ -1,5 +1,5 @@
 #pragma once
-// The cohesive Euler-Bernoulli beam law (paper eqs. 1-6, METHOD.md section 1) in corotational form:
+// The cohesive Euler-Bernoulli beam law (paper eqs. 1-6, docs/theory/beam_bond.md) in corotational form:
 // a pure function from the current end frames and chord to the actions on both particles. It does not
 // allocate, log or look at particles, so the unit tests call exactly what the kernel calls.
 //
@@ -98,7 +98,7 @@ COBEAM_INLINE BeamStrain beam_strain(const BeamGeometry& g) {
   return s;
 }
 
-/// Actions of the beam on its two particles (METHOD.md 1.3). The shear force follows from moment
+/// Actions of the beam on its two particles (docs/theory/beam_bond.md). The shear force follows from moment
 /// equilibrium with the current length, so F_i + F_j = 0 and M_i + M_j + d x F_j = 0 hold exactly.
 COBEAM_INLINE BeamLoad beam_load(const BeamGeometry& g, const BeamStiffness& k, const BeamStrain& s) {
   const double length = g.chord.norm();

@@ -1,5 +1,5 @@
 #pragma once
-// The DDZM interface spring (paper eq. 10, METHOD.md section 7): a central spring that replaces a
+// The DDZM interface spring (paper eq. 10, docs/theory/damage.md): a central spring that replaces a
 // beam joining two phases. Its normal law is linear up to the critical opening u_c, then softens
 // with an irreversible damage D driven by the largest opening reached:
 //   D(u_max) = 0 for u_max <= u_c, 1 - exp(-(u_max - u_c) / u_d) beyond,
@@ -35,7 +35,7 @@ inline double spring_normal_force(const SpringParameters& p, double opening, dou
 }
 
 /// Work per spring to break it by monotonic normal opening, with u_break -> infinity:
-/// 0.5 K0 u_c^2 + K0 u_d (u_c + u_d); with u_d = u_c this is 2.5 K0 u_c^2 (METHOD.md section 7).
+/// 0.5 K0 u_c^2 + K0 u_d (u_c + u_d); with u_d = u_c this is 2.5 K0 u_c^2 (docs/theory/damage.md).
 inline double spring_fracture_work(const SpringParameters& p) {
   const double uc = p.critical_opening, ud = p.decay_length;
   return p.normal_stiffness * (0.5 * uc * uc + ud * (uc + ud));

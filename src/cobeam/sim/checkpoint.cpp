@@ -111,9 +111,11 @@ bool Checkpointer::stop_after(std::int64_t step) const { return interrupt_signal
 
 void Checkpointer::write(std::int64_t step, double time, const std::string& state) {
   io::CheckpointHeader h{io::checkpoint_format, COBEAM_VERSION, COBEAM_GIT_COMMIT, case_hash_, model_hash_, step, time};
+  const auto start = std::chrono::steady_clock::now();
   io::write_checkpoint_file(file_, h, state);
   last_ = std::chrono::steady_clock::now();
-  log::info("checkpoint after step {} (t = {:.6g} s): {}", step, time, file_.string());
+  log::info("checkpoint after step {} (t = {:.6g} s): {}, {:.1f} MB in {:.2f} s", step, time, file_.string(),
+            static_cast<double>(state.size()) / 1e6, std::chrono::duration<double>(last_ - start).count());
 }
 
 io::CheckpointContents Checkpointer::read() const {

@@ -1,5 +1,5 @@
 #pragma once
-// Damping forces added to the bond forces of a particle (METHOD.md section 2). Local non-viscous
+// Damping forces added to the bond forces of a particle (docs/theory/time_integration.md). Local non-viscous
 // (Cundall) damping does not change static equilibria; global viscous damping resists uniform
 // motion, so it lags behind a thermal ramp (error ~ c / (omega_1^2 t_ramp)). Per particle, so that
 // the integrator applies them in the same pass as the second kick (solver/verlet.cpp).

@@ -1,5 +1,5 @@
 #pragma once
-// Critical time step of the undamped bonded lattice, dt_crit = 2 / omega_max (METHOD.md section 2).
+// Critical time step of the undamped bonded lattice, dt_crit = 2 / omega_max (docs/theory/time_integration.md).
 // omega_max is found by power iteration on M^-1 K, where K v is the directional derivative of the
 // bond loads (finite differences through the same kernel the time loop uses), so rotational and
 // bending modes are included whatever r_mu is. Constraints only lower omega_max, so ignoring them

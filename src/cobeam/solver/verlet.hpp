@@ -1,5 +1,5 @@
 #pragma once
-// Explicit velocity Verlet (kick-drift-kick) for translations and rotations (METHOD.md section 2):
+// Explicit velocity Verlet (kick-drift-kick) for translations and rotations (docs/theory/time_integration.md):
 // v += dt/2 F/m, w += dt/2 M/J; x += dt v, q = exp(dt w) q; loads; v += dt/2 F/m, w += dt/2 M/J.
 // Inertia is isotropic, so there is no gyroscopic term and the rotation update is exact for a
 // torque-free particle. The integrator owns no physics: it calls the bond kernel, the damping and
