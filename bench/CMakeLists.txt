@@ -11,7 +11,7 @@ add_executable(static_vs_explicit static_vs_explicit.cpp)
 target_link_libraries(static_vs_explicit PRIVATE cobeam_lib)
 cobeam_set_warnings(static_vs_explicit)
 
-# The FCC lattice benchmark of the performance issue (bench/fcc_lattice.sh): the problem, the
+# The FCC lattice benchmark (bench/fcc_lattice.sh): the problem, the
 # end-to-end run, and the Google Benchmark kernels with their serial reference loops.
 add_library(cobeam_fcc_problem STATIC fcc_problem.cpp reference_kernel.cpp)
 target_link_libraries(cobeam_fcc_problem PUBLIC cobeam_lib)

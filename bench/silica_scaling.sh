@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Scaling of the explicit time loop (performance issue): the silica cube of examples/01_silica_cte
+# Scaling of the explicit time loop: the silica cube of examples/01_silica_cte
 # at N = 30k, 200k, 700k and 2M spheres, packed by the force-biased generator (LS takes about 45 min
 # at 2M), bonded to Z = 6.2, a fixed number of steps after set-up. Prints steps/s, bond-steps/s and
 # memory: the model's arrays (summary.json memory.model_bytes) and GNU time's maximum RSS of the whole

@@ -1,4 +1,4 @@
-// Pass-by-pass timing of the explicit step on a large packing (performance issue): the silica model
+// Pass-by-pass timing of the explicit step on a large packing: the silica model
 // of examples/01_silica_cte built from a packing file (Z = 6.2, Morton order, as `cobeam run` does),
 // then, in interleaved rounds so that the machine's drift hits every variant alike, the median
 // seconds of:

@@ -1,5 +1,5 @@
 // End to end: `cobeam calibrate` on examples/02_calibrate_silica (4000 LS spheres, Z 6.2, targets
-// 71 GPa and 0.15) meets issue 3's criterion on its own check tensile tests: E within 1 %, nu within
+// 71 GPa and 0.15) meets the targets on its own check tensile tests: E within 1 %, nu within
 // 0.005 (the search's stopping tolerance). The check is a fresh set of x, y, z tensile tests with the
 // parameters found, not the search's last evaluation, so this is a round trip through the CLI.
 #include <gtest/gtest.h>

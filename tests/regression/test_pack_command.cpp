@@ -35,7 +35,7 @@ TEST(PackCommand, LsPackingWrittenThenRunFromFile) {
       << out;
   const cobeam::Packing p = cobeam::read_packing_text(file.string());
   EXPECT_EQ(p.size(), 2000u);
-  EXPECT_NEAR(p.packing_fraction(), 0.58, 0.002);  // the generator's target tolerance (issue 8)
+  EXPECT_NEAR(p.packing_fraction(), 0.58, 0.002);  // the generator's target tolerance
 
   ASSERT_EQ(run(std::string(COBEAM_BINARY) + " run " + example + " --quiet --out " + (dir / "run").string() +
                     " --set packing.source=file --set packing.file=" + file.string(),

@@ -1,4 +1,4 @@
-// End-to-end runs of the cobeam binary on examples/01_silica_cte: the issue's acceptance criterion
+// End-to-end runs of the cobeam binary on examples/01_silica_cte: the CTE of a homogeneous sample
 // (CTE within 1 % of alpha_mu and within 0.5 % of each other), the output files opened by real
 // readers, and the exit code and messages for bad input.
 #include <gtest/gtest.h>
@@ -37,7 +37,7 @@ TEST(SilicaExample, CteEqualsBondCteInEveryDirection) {
   const nlohmann::json s = nlohmann::json::parse(in);
   const double alpha = s["case"]["materials"]["silica"]["cte"].get<double>();
   const double cx = s["cte"]["x"], cy = s["cte"]["y"], cz = s["cte"]["z"];
-  // Tolerances from the issue: 1 % of alpha_mu, 0.5 % between directions. The static answer is
+  // Tolerances: 1 % of alpha_mu, 0.5 % between directions (the finite sample's scatter). The static answer is
   // exactly alpha_mu; what remains is the damped transient and the blocked layer's jitter.
   for (double c : {cx, cy, cz}) EXPECT_NEAR(c, alpha, 0.01 * alpha);
   const double hi = std::max({cx, cy, cz}), lo = std::min({cx, cy, cz});
@@ -52,7 +52,7 @@ TEST(SilicaExample, CteEqualsBondCteInEveryDirection) {
   EXPECT_EQ(py.exit_code, 0) << py.output;
 }
 
-// Issue 7: the same case with solver = static reaches the same equilibrium directly. The explicit
+// The same case with solver = static reaches the same equilibrium directly. The explicit
 // run ends its hold with KE/E_el ~ 1e-10, so the two CTEs agree far below the 1 % criterion;
 // measured 4e-8 relative, 1e-6 leaves a margin for the explicit run's transient remainder.
 TEST(SilicaExample, StaticSolverAgreesWithExplicitRun) {

@@ -314,10 +314,10 @@ TEST(Damage, RemovedParticlesNeverComeBackAndBrokenBondsNeverHeal) {
 //    forces, first order in dt: 1.5e-2 at dt = 2e-8 s, and at dt / 4 at most half of that. First
 //    order gives 0.25, but the damage sequence itself changes with dt (28 to 32 removals at dt,
 //    dt / 2, dt / 4, dt / 8), so the ratio scatters: measured 0.26 undamped, 0.35 damped, and both
-//    errors have the sign of the deletion term (negative). Until session 5 the damping energy of a
-//    step with a deletion was booked from the loads before the deletion, not those the kicks used;
-//    that error had the other sign and made the damped ratio 0.16. The bound is 0.5, not 0.35, for
-//    that reason; the sign check is new.
+//    errors have the sign of the deletion term (negative). Booking a deletion step's damping energy
+//    from the loads before the deletion, not those the kicks use, gives an error of the other sign
+//    (a damped ratio of 0.16): the sign check catches that mistake. The bound is 0.5, not 0.35,
+//    for the scatter.
 TEST(Damage, EnergyBalance) {
   auto relative_error = [](const DamageRun& r) {
     const EnergyLedger& l = r.ledger;

@@ -1,6 +1,6 @@
 #pragma once
 // A material as the user states it (macro properties for reference, micro beam parameters used by
-// the bonds). Values are SI. The calibration issue fills the micro parameters from the macro ones.
+// the bonds). Values are SI. Calibration (calibrate/) fills the micro parameters from the macro ones.
 #include <optional>
 #include <string>
 

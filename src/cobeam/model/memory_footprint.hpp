@@ -1,6 +1,6 @@
 #pragma once
 // What the model's arrays hold in memory (capacities, not sizes), per part, for the run's log and
-// summary.json: the performance issue's "memory of the model", apart from the set-up transients
+// summary.json: the "memory of the model", apart from the set-up transients
 // (packing, cell list, pair list) that peak RSS also counts.
 #include <cstddef>
 
