@@ -108,9 +108,13 @@ for vtu in exp["vtu"]:
     if m is not None:
         check_mesh(path, n, vtu, m)
 
-    # The raw layout, independently of meshio.
+    # The raw layout, independently of meshio (a compressed file: meshio's reading alone).
     names = [f["name"] for f in vtu["fields"]]
     root = ET.parse(path).getroot()
+    if vtu.get("compressed"):
+        check(root.get("compressor") == "vtkZLibDataCompressor", f"{path}: compressor {root.get('compressor')}")
+        continue
+    check(root.get("compressor") is None, f"{path}: compressor {root.get('compressor')} on a raw file")
     check(root.get("type") == "UnstructuredGrid", f"{path}: VTKFile type {root.get('type')}")
     check(root.get("header_type") == "UInt64", f"{path}: header_type {root.get('header_type')}")
     check(root.get("byte_order") == "LittleEndian", f"{path}: byte_order {root.get('byte_order')}")
@@ -283,10 +287,26 @@ TEST_F(VtuWriterTest, FilesReadBackExactlyWithMeshio) {
     std::ofstream stale(fields_vtu);  // an existing file is replaced
     stale << "stale";
   }
-  ASSERT_NO_THROW(write_particles_vtu(fields_vtu, positions, fields));
+  const cobeam::io::VtuOptions raw{false};
+  ASSERT_NO_THROW(write_particles_vtu(fields_vtu, positions, fields, {}, raw));
   ASSERT_NO_THROW(write_particles_vtu(bonds_vtu, positions, {PointField::scalar("radius", radius)},
-                                      bonds));
-  ASSERT_NO_THROW(write_particles_vtu(empty_vtu, {}, {}));
+                                      bonds, raw));
+  ASSERT_NO_THROW(write_particles_vtu(empty_vtu, {}, {}, {}, raw));
+  // The default, zlib-compressed: the same values read back by meshio. 70 000 particles make the
+  // arrays span several 64 KiB blocks, and the compressed blocks' split among threads is tested too.
+  const std::string compressed_vtu = (frames / "compressed.vtu").string();
+  const std::string large_vtu = (frames / "large.vtu").string();
+  ASSERT_NO_THROW(write_particles_vtu(compressed_vtu, positions, fields, bonds));
+  std::vector<Vec3> many(70000);
+  std::vector<double> many_values(70000);
+  for (std::size_t k = 0; k < many.size(); ++k) {
+    const double x = static_cast<double>(k);
+    many[k] = Vec3(std::sin(x), x * 1e-3, -x);
+    many_values[k] = std::cos(x) * 1e-3;
+  }
+  ASSERT_NO_THROW(write_particles_vtu(large_vtu, many, {PointField::scalar("value", many_values)}));
+  nlohmann::json many_points = nlohmann::json::array();
+  for (const Vec3& p : many) many_points.push_back({p.x(), p.y(), p.z()});
 
   const std::string pvd_path = (dir_ / "particles.pvd").string();
   PvdSeries series(pvd_path);
@@ -305,7 +325,14 @@ TEST_F(VtuWriterTest, FilesReadBackExactlyWithMeshio) {
         {{"path", empty_vtu},
          {"points", nlohmann::json::array()},
          {"fields", nlohmann::json::array()},
-         {"bonds", nlohmann::json::array()}}}},
+         {"bonds", nlohmann::json::array()}},
+        {{"path", compressed_vtu}, {"points", points}, {"fields", fields_json}, {"bonds", bonds_json},
+         {"compressed", true}},
+        {{"path", large_vtu},
+         {"points", many_points},
+         {"fields", {{{"name", "value"}, {"dtype", "float64"}, {"components", 1}, {"values", many_values}}}},
+         {"bonds", nlohmann::json::array()},
+         {"compressed", true}}}},
       {"pvd",
        {{"path", pvd_path},
         {"frames",

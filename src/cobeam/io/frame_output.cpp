@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/core/case_values.hpp"
 #include "cobeam/io/output_writer.hpp"
 #include "cobeam/io/run_settings.hpp"
 #include "cobeam/io/vtu_writer.hpp"
@@ -29,8 +30,8 @@ std::vector<double> particle_interface_damage(const Model& m) {
 
 class FrameWriter final : public OutputWriter {
  public:
-  FrameWriter(const fs::path& out, std::int64_t every, bool resuming)
-      : dir_(out / "vtu"), pvd_path_(out / "particles.pvd"), every_(every) {
+  FrameWriter(const fs::path& out, std::int64_t every, bool compress, bool resuming)
+      : dir_(out / "vtu"), pvd_path_(out / "particles.pvd"), every_(every), options_{compress} {
     fs::create_directories(dir_);
     if (!resuming) series_.emplace(pvd_path_.string());
   }
@@ -56,7 +57,12 @@ class FrameWriter final : public OutputWriter {
     for (std::size_t k = 0; k < p.size(); ++k) displacement_[k] = p.position[k] - p.initial_position[k];
     const ParticleStress& stress = s.stress();
     interface_damage_ = particle_interface_damage(s.model);
-    std::vector<io::PointField> fields = {io::PointField::vector("displacement", displacement_),
+    if (id_.size() != p.size()) {  // the particle's index in the model: the same in every frame
+      id_.resize(p.size());
+      for (std::size_t k = 0; k < p.size(); ++k) id_[k] = static_cast<std::int32_t>(k);
+    }
+    std::vector<io::PointField> fields = {io::PointField::int32("id", id_),
+                                          io::PointField::vector("displacement", displacement_),
                                           io::PointField::vector("velocity", p.velocity),
                                           io::PointField::vector("angular_velocity", p.angular_velocity),
                                           io::PointField::vector("net_force", p.force),
@@ -73,7 +79,7 @@ class FrameWriter final : public OutputWriter {
       fields.push_back(io::PointField::scalar("temperature_change", temperature_));
     }
     const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
-    io::write_particles_vtu((dir_ / name).string(), p.position, fields);
+    io::write_particles_vtu((dir_ / name).string(), p.position, fields, {}, options_);
     series_->add_frame(s.time, "vtu/" + name);
   }
 
@@ -81,8 +87,10 @@ class FrameWriter final : public OutputWriter {
   fs::path dir_, pvd_path_;
   std::optional<io::PvdSeries> series_;
   std::int64_t every_;
+  io::VtuOptions options_;
   std::vector<Vec3> displacement_;
   std::vector<double> interface_damage_, temperature_;
+  std::vector<std::int32_t> id_;
   int frames_ = 0;
 };
 
@@ -90,15 +98,22 @@ void declare_frame_keys(Schema& s) {
   s.add(integer("output.vtu_every", "steps", "Steps between VTU frames; 0 = first and last only")
             .default_value(0)
             .min(0));
+  s.add(choice("output.vtu_compression", {"zlib", "none"},
+               "VTU arrays zlib-compressed (smaller; slower to write at millions of particles) or raw")
+            .default_value("zlib"));
 }
 
-void read_frame_keys(const Config& c, OutputSettings& s, Problems&) { s.vtu_every = c.integer("output.vtu_every"); }
+void read_frame_keys(const Config& c, OutputSettings& s, Problems&) {
+  s.vtu_every = c.integer("output.vtu_every");
+  s.vtu_compress = choose<bool>(c, "output.vtu_compression", {{"zlib", true}, {"none", false}});
+}
 
 }  // namespace
 
 OutputWriterEntry frame_output() {
   return {"frames", declare_frame_keys, read_frame_keys, [](const OutputContext& c) -> std::unique_ptr<OutputWriter> {
-            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every, c.resuming);
+            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every, c.settings.output.vtu_compress,
+                                                 c.resuming);
           }};
 }
 

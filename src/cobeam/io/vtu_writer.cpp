@@ -14,6 +14,8 @@
 #include <type_traits>
 #include <utility>
 
+#include <zlib.h>
+
 #include "cobeam/core/error.hpp"
 
 namespace cobeam::io {
@@ -81,6 +83,10 @@ class AtomicFile {
     if (!committed_) std::remove(tmp_.c_str());
   }
 
+  /// Whether the DataArrays written to it are zlib-compressed (a VTU file's choice).
+  bool compressed() const { return compressed_; }
+  void set_compressed(bool on) { compressed_ = on; }
+
   void write(std::string_view s) {
     errno = 0;
     if (!s.empty() && std::fwrite(s.data(), 1, s.size(), file_) != s.size())
@@ -114,6 +120,7 @@ class AtomicFile {
   std::string what_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
+  bool compressed_ = false;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -179,9 +186,19 @@ class Base64Stream {
   std::size_t pending_count_ = 0;
 };
 
+/// Bytes kept in memory, to be compressed.
+class ByteBuffer {
+ public:
+  void put(const std::uint8_t* p, std::size_t n) { bytes_.insert(bytes_.end(), p, p + n); }
+  const std::vector<std::uint8_t>& bytes() const { return bytes_; }
+
+ private:
+  std::vector<std::uint8_t> bytes_;
+};
+
 /// Appends `count` values as little-endian bytes.
-template <typename T>
-void put_values(Base64Stream& out, const T* values, std::size_t count) {
+template <typename T, typename Out>
+void put_values(Out& out, const T* values, std::size_t count) {
   static_assert(std::is_arithmetic_v<T>);
   if constexpr (std::endian::native == std::endian::little || sizeof(T) == 1) {
     out.put(reinterpret_cast<const std::uint8_t*>(values), count * sizeof(T));
@@ -196,8 +213,8 @@ void put_values(Base64Stream& out, const T* values, std::size_t count) {
 }
 
 /// Appends value(0) ... value(count - 1), converted to T, gathered in chunks.
-template <typename T, typename ValueAt>
-void put_generated(Base64Stream& out, std::size_t count, ValueAt&& value) {
+template <typename T, typename Out, typename ValueAt>
+void put_generated(Out& out, std::size_t count, ValueAt&& value) {
   constexpr std::size_t kChunk = 4096;
   T chunk[kChunk];
   for (std::size_t start = 0; start < count; start += kChunk) {
@@ -231,6 +248,39 @@ std::string xml_escape(std::string_view s) {
   return out;
 }
 
+// zlib blocks of 64 KiB (VTK's layout for vtkZLibDataCompressor: a header of UInt64 block count,
+// block size, last block's size and each block's compressed size, base64 encoded on its own, then
+// the compressed blocks, base64 encoded). Blocks are compressed in parallel, each on its own, so
+// the file is the same bytes for any thread count. Level 1: frames of millions of particles
+// compress at the speed of the disk rather than a tenth of it.
+constexpr std::size_t kZlibBlock = 65536;
+
+void write_compressed(AtomicFile& file, const std::vector<std::uint8_t>& raw) {
+  const std::size_t blocks = (raw.size() + kZlibBlock - 1) / kZlibBlock;
+  std::vector<std::vector<std::uint8_t>> packed(blocks);
+  const auto nb = static_cast<std::ptrdiff_t>(blocks);
+  bool failed = false;
+#pragma omp parallel for schedule(dynamic, 4) reduction(|| : failed) if (nb > 8)
+  for (std::ptrdiff_t b = 0; b < nb; ++b) {
+    const std::size_t at = static_cast<std::size_t>(b) * kZlibBlock, n = std::min(kZlibBlock, raw.size() - at);
+    uLongf size = compressBound(static_cast<uLong>(n));
+    std::vector<std::uint8_t>& out = packed[static_cast<std::size_t>(b)];
+    out.resize(size);
+    failed = failed || compress2(out.data(), &size, raw.data() + at, static_cast<uLong>(n), 1) != Z_OK;
+    out.resize(size);
+  }
+  COBEAM_VERIFY(!failed, "zlib could not compress a VTU block");
+  std::vector<std::uint64_t> header{blocks, kZlibBlock, blocks == 0 ? 0 : raw.size() - (blocks - 1) * kZlibBlock};
+  if (blocks > 0 && header[2] == 0) header[2] = kZlibBlock;
+  for (const auto& p : packed) header.push_back(p.size());
+  Base64Stream head(file);
+  put_values(head, header.data(), header.size());
+  head.finish();
+  Base64Stream body(file);
+  for (const auto& p : packed) body.put(p.data(), p.size());
+  body.finish();
+}
+
 /// Writes one inline binary DataArray of `count` values of type T; `fill` puts the values.
 template <typename T, typename Fill>
 void write_data_array(AtomicFile& file, std::string_view name, int components, std::size_t count,
@@ -240,11 +290,17 @@ void write_data_array(AtomicFile& file, std::string_view name, int components, s
   if (components != 1) open += fmt::format(" NumberOfComponents=\"{}\"", components);
   open += " format=\"binary\">";
   file.write(open);
-  Base64Stream b64(file);
-  const std::uint64_t byte_count = static_cast<std::uint64_t>(count) * sizeof(T);
-  put_values(b64, &byte_count, 1);
-  fill(b64);
-  b64.finish();
+  if (file.compressed()) {
+    ByteBuffer raw;
+    fill(raw);
+    write_compressed(file, raw.bytes());
+  } else {
+    Base64Stream b64(file);
+    const std::uint64_t byte_count = static_cast<std::uint64_t>(count) * sizeof(T);
+    put_values(b64, &byte_count, 1);
+    fill(b64);
+    b64.finish();
+  }
   file.write("</DataArray>\n");
 }
 
@@ -255,14 +311,14 @@ void write_field(AtomicFile& file, const PointField& field) {
         using Elem = typename std::decay_t<decltype(span)>::value_type;
         if constexpr (std::is_same_v<Elem, Vec3>) {
           write_data_array<double>(file, field.name, field.components, count,
-                                   [&](Base64Stream& out) {
+                                   [&](auto& out) {
                                      put_generated<double>(out, count, [&](std::size_t k) {
                                        return span[k / 3][static_cast<Eigen::Index>(k % 3)];
                                      });
                                    });
         } else if constexpr (std::is_same_v<Elem, Mat3>) {
           write_data_array<double>(
-              file, field.name, field.components, count, [&](Base64Stream& out) {
+              file, field.name, field.components, count, [&](auto& out) {
                 put_generated<double>(out, count, [&](std::size_t k) {
                   const auto row = static_cast<Eigen::Index>(k % 9 / 3);
                   const auto col = static_cast<Eigen::Index>(k % 3);
@@ -271,7 +327,7 @@ void write_field(AtomicFile& file, const PointField& field) {
               });
         } else {
           write_data_array<Elem>(file, field.name, field.components, count,
-                                 [&](Base64Stream& out) { put_values(out, span.data(), count); });
+                                 [&](auto& out) { put_values(out, span.data(), count); });
         }
       },
       field.data);
@@ -351,7 +407,8 @@ std::size_t PointField::value_count() const {
 // .vtu
 
 void write_particles_vtu(const std::string& path, std::span<const Vec3> positions,
-                         const std::vector<PointField>& fields, std::span<const BondLine> bonds) {
+                         const std::vector<PointField>& fields, std::span<const BondLine> bonds,
+                         const VtuOptions& options) {
   const std::size_t n = positions.size();
   check_fields(n, fields);
   for (std::size_t b = 0; b < bonds.size(); ++b)
@@ -361,11 +418,13 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
   const std::size_t n_cells = n + bonds.size();
 
   AtomicFile file(path, "VTU file");
-  file.write(
+  file.set_compressed(options.compress);
+  file.write(fmt::format(
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
-      "header_type=\"UInt64\">\n"
-      "  <UnstructuredGrid>\n");
+      "header_type=\"UInt64\"{}>\n"
+      "  <UnstructuredGrid>\n",
+      options.compress ? " compressor=\"vtkZLibDataCompressor\"" : ""));
   file.write(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n_cells));
 
   file.write("      <PointData>\n");
@@ -378,18 +437,18 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
 
   file.write("      <Cells>\n");
   write_data_array<std::int64_t>(file, "connectivity", 1, n + 2 * bonds.size(),
-                                 [&](Base64Stream& out) {
+                                 [&](auto& out) {
                                    put_generated<std::int64_t>(
                                        out, n + 2 * bonds.size(), [&](std::size_t k) {
                                          return k < n ? k : bonds[(k - n) / 2][(k - n) % 2];
                                        });
                                  });
-  write_data_array<std::int64_t>(file, "offsets", 1, n_cells, [&](Base64Stream& out) {
+  write_data_array<std::int64_t>(file, "offsets", 1, n_cells, [&](auto& out) {
     put_generated<std::int64_t>(out, n_cells, [&](std::size_t c) {
       return c < n ? c + 1 : n + 2 * (c - n + 1);
     });
   });
-  write_data_array<std::uint8_t>(file, "types", 1, n_cells, [&](Base64Stream& out) {
+  write_data_array<std::uint8_t>(file, "types", 1, n_cells, [&](auto& out) {
     put_generated<std::uint8_t>(out, n_cells,
                                 [&](std::size_t c) { return c < n ? kVtkVertex : kVtkLine; });
   });

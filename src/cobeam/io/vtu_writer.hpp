@@ -2,9 +2,9 @@
 // ParaView output: particle frames as VTK XML UnstructuredGrid files (.vtu) and a ParaView
 // collection file (.pvd) that lists the frames with their times.
 //
-// Every DataArray is written inline as format="binary" with header_type="UInt64": one block,
-// i.e. the 8-byte little-endian byte count followed by the raw little-endian values, the whole
-// base64 encoded. Files are written to `path + ".tmp"` and renamed over `path`, so a crash never
+// Every DataArray is written inline as format="binary" with header_type="UInt64": zlib-compressed
+// in blocks by default (VtuOptions), else one block, i.e. the 8-byte little-endian byte count
+// followed by the raw little-endian values, the whole base64 encoded. Files are written to `path + ".tmp"` and renamed over `path`, so a crash never
 // leaves a truncated file under the real name. I/O failures throw cobeam::UserError naming the
 // path and the OS reason; inconsistent arguments (sizes, component counts, bond indices) are
 // programming errors and throw cobeam::InternalError.
@@ -52,11 +52,17 @@ struct PointField {
 /// A bond drawn as a VTK_LINE between two particle indices.
 using BondLine = std::array<std::uint32_t, 2>;
 
+struct VtuOptions {
+  // zlib-compressed DataArrays (VTK's vtkZLibDataCompressor, blocks of 64 KiB at level 1), which
+  // ParaView, VisIt, OVITO and meshio read; false: the raw values.
+  bool compress = true;
+};
+
 /// Writes one VTK_VERTEX cell per particle, then (if `bonds` is not empty) one VTK_LINE cell per
 /// bond; positions as Points (Float64) and `fields` as PointData. No CellData is written.
 void write_particles_vtu(const std::string& path, std::span<const Vec3> positions,
                          const std::vector<PointField>& fields,
-                         std::span<const BondLine> bonds = {});
+                         std::span<const BondLine> bonds = {}, const VtuOptions& options = {});
 
 /// A ParaView collection (.pvd) of frames. The whole file is rewritten (via .tmp + rename) by the
 /// constructor (an empty collection, so an unwritable path fails at once) and by every
