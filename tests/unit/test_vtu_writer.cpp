@@ -287,7 +287,8 @@ TEST_F(VtuWriterTest, FilesReadBackExactlyWithMeshio) {
     std::ofstream stale(fields_vtu);  // an existing file is replaced
     stale << "stale";
   }
-  const cobeam::io::VtuOptions raw{false};
+  cobeam::io::VtuOptions raw;
+  raw.compress = false;
   ASSERT_NO_THROW(write_particles_vtu(fields_vtu, positions, fields, {}, raw));
   ASSERT_NO_THROW(write_particles_vtu(bonds_vtu, positions, {PointField::scalar("radius", radius)},
                                       bonds, raw));

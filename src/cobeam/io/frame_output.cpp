@@ -30,8 +30,9 @@ std::vector<double> particle_interface_damage(const Model& m) {
 
 class FrameWriter final : public OutputWriter {
  public:
-  FrameWriter(const fs::path& out, std::int64_t every, bool compress, bool resuming)
-      : dir_(out / "vtu"), pvd_path_(out / "particles.pvd"), every_(every), options_{compress} {
+  FrameWriter(const fs::path& out, const OutputSettings& settings, bool resuming)
+      : dir_(out / "vtu"), pvd_path_(out / "particles.pvd"), every_(settings.vtu_every), bonds_(settings.bonds) {
+    options_.compress = settings.vtu_compress;
     fs::create_directories(dir_);
     if (!resuming) series_.emplace(pvd_path_.string());
   }
@@ -79,15 +80,42 @@ class FrameWriter final : public OutputWriter {
       fields.push_back(io::PointField::scalar("temperature_change", temperature_));
     }
     const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
-    io::write_particles_vtu((dir_ / name).string(), p.position, fields, {}, options_);
+    if (bonds_) fill_bond_cells(s.model);
+    io::write_particles_vtu((dir_ / name).string(), p.position, fields, lines_, options_);
     series_->add_frame(s.time, "vtu/" + name);
   }
 
  private:
   fs::path dir_, pvd_path_;
   std::optional<io::PvdSeries> series_;
+  // Every bond as a line cell, with its kind, state and loads (output.bonds).
+  void fill_bond_cells(const Model& m) {
+    const Bonds& b = m.bonds;
+    lines_.resize(b.size()), kind_.resize(b.size()), broken_.resize(b.size());
+    force_.resize(b.size()), normal_force_.resize(b.size()), damage_.assign(b.size(), 0.0);
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      lines_[k] = {b.i[k], b.j[k]};
+      kind_[k] = static_cast<std::uint8_t>(b.law[k] + 1);
+      broken_[k] = b.broken[k];
+      const Vec3 d = m.particles.position[b.j[k]] - m.particles.position[b.i[k]];
+      force_[k] = b.force_on_i[k].norm();
+      normal_force_[k] = d.norm() > 0 ? b.force_on_i[k].dot(d) / d.norm() : 0.0;  // on i, toward j: tension
+      if (b.broken[k]) damage_[k] = 1.0;
+    }
+    for (std::size_t q = 0; q < m.springs.size(); ++q)
+      if (!b.broken[m.springs.bond[q]]) damage_[m.springs.bond[q]] = m.springs.state[q].damage;
+    options_.bond_fields = {io::PointField::uint8("cell_kind", kind_), io::PointField::uint8("bond_broken", broken_),
+                            io::PointField::scalar("bond_force", force_),
+                            io::PointField::scalar("bond_normal_force", normal_force_),
+                            io::PointField::scalar("bond_damage", damage_)};
+  }
+
   std::int64_t every_;
+  bool bonds_;
   io::VtuOptions options_;
+  std::vector<io::BondLine> lines_;
+  std::vector<std::uint8_t> kind_, broken_;
+  std::vector<double> force_, normal_force_, damage_;
   std::vector<Vec3> displacement_;
   std::vector<double> interface_damage_, temperature_;
   std::vector<std::int32_t> id_;
@@ -101,19 +129,23 @@ void declare_frame_keys(Schema& s) {
   s.add(choice("output.vtu_compression", {"zlib", "none"},
                "VTU arrays zlib-compressed (smaller; slower to write at millions of particles) or raw")
             .default_value("zlib"));
+  s.add(boolean("output.bonds",
+                "Every bond as a line cell in the VTU frames, with cell_kind (1 beam, 2 interface spring; 0 the "
+                "particles' own cells), bond_broken, bond_force, bond_normal_force (tension positive) and bond_damage")
+            .default_value(false));
 }
 
 void read_frame_keys(const Config& c, OutputSettings& s, Problems&) {
   s.vtu_every = c.integer("output.vtu_every");
   s.vtu_compress = choose<bool>(c, "output.vtu_compression", {{"zlib", true}, {"none", false}});
+  s.bonds = c.boolean("output.bonds");
 }
 
 }  // namespace
 
 OutputWriterEntry frame_output() {
   return {"frames", declare_frame_keys, read_frame_keys, [](const OutputContext& c) -> std::unique_ptr<OutputWriter> {
-            return std::make_unique<FrameWriter>(c.out, c.settings.output.vtu_every, c.settings.output.vtu_compress,
-                                                 c.resuming);
+            return std::make_unique<FrameWriter>(c.out, c.settings.output, c.resuming);
           }};
 }
 

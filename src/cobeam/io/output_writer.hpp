@@ -29,6 +29,7 @@ struct OutputSettings {
   std::int64_t series_every = 100;  // steps between observed states (series.csv rows), and the last step
   std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only
   bool vtu_compress = true;         // zlib-compressed VTU arrays
+  bool bonds = false;               // the bonds as line cells in the VTU frames
   struct SliceRequest {
     bool enabled = false;
     int axis = 0;                     // plane normal

@@ -304,6 +304,27 @@ void write_data_array(AtomicFile& file, std::string_view name, int components, s
   file.write("</DataArray>\n");
 }
 
+// One value per cell of a field given per bond: the vertex cells' `leading` values are 0.
+template <typename Elem>
+void write_bond_field(AtomicFile& file, const PointField& field, std::span<const Elem> span, std::size_t leading) {
+  const auto c = static_cast<std::size_t>(field.components);
+  const std::size_t count = leading * c + field.value_count();
+  auto value = [&](std::size_t k) -> double {
+    if (k < leading * c) return 0.0;
+    k -= leading * c;
+    if constexpr (std::is_same_v<Elem, Vec3>) {
+      return span[k / 3][static_cast<Eigen::Index>(k % 3)];
+    } else if constexpr (std::is_same_v<Elem, Mat3>) {
+      return span[k / 9](static_cast<Eigen::Index>(k % 9 / 3), static_cast<Eigen::Index>(k % 3));
+    } else {
+      return static_cast<double>(span[k]);
+    }
+  };
+  using Out = std::conditional_t<std::is_same_v<Elem, Vec3> || std::is_same_v<Elem, Mat3>, double, Elem>;
+  write_data_array<Out>(file, field.name, field.components, count,
+                        [&](auto& out) { put_generated<Out>(out, count, value); });
+}
+
 void write_field(AtomicFile& file, const PointField& field) {
   const std::size_t count = field.value_count();
   std::visit(
@@ -411,6 +432,7 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
                          const VtuOptions& options) {
   const std::size_t n = positions.size();
   check_fields(n, fields);
+  check_fields(bonds.size(), options.bond_fields);
   for (std::size_t b = 0; b < bonds.size(); ++b)
     COBEAM_VERIFY(bonds[b][0] < n && bonds[b][1] < n,
                   "bond line " << b << " (" << bonds[b][0] << ", " << bonds[b][1]
@@ -430,6 +452,12 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
   file.write("      <PointData>\n");
   for (const PointField& f : fields) write_field(file, f);
   file.write("      </PointData>\n");
+  if (!options.bond_fields.empty()) {
+    file.write("      <CellData>\n");
+    for (const PointField& f : options.bond_fields)
+      std::visit([&](const auto& span) { write_bond_field(file, f, span, n); }, f.data);
+    file.write("      </CellData>\n");
+  }
 
   file.write("      <Points>\n");
   write_field(file, PointField::vector("Points", positions));

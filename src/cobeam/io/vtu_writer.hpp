@@ -56,10 +56,13 @@ struct VtuOptions {
   // zlib-compressed DataArrays (VTK's vtkZLibDataCompressor, blocks of 64 KiB at level 1), which
   // ParaView, VisIt, OVITO and meshio read; false: the raw values.
   bool compress = true;
+  // CellData of the bond lines, one value (or `components`) per bond, in the order of `bonds`.
+  // The particles' vertex cells come first in the file and read 0 in these arrays.
+  std::vector<PointField> bond_fields;
 };
 
 /// Writes one VTK_VERTEX cell per particle, then (if `bonds` is not empty) one VTK_LINE cell per
-/// bond; positions as Points (Float64) and `fields` as PointData. No CellData is written.
+/// bond; positions as Points (Float64), `fields` as PointData and options.bond_fields as CellData.
 void write_particles_vtu(const std::string& path, std::span<const Vec3> positions,
                          const std::vector<PointField>& fields,
                          std::span<const BondLine> bonds = {}, const VtuOptions& options = {});
