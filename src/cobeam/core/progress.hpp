@@ -6,6 +6,21 @@
 
 namespace cobeam {
 
+/// For progress reported by the work itself (a packing's events, a calibration's tests): whether a
+/// report at `seconds` since the start should print, every `interval` seconds and not before it.
+class ProgressThrottle {
+ public:
+  explicit ProgressThrottle(double interval = 2.0) : interval_(interval) {}
+  bool due(double seconds) {
+    if (seconds < last_ + interval_) return false;
+    last_ = seconds;
+    return true;
+  }
+
+ private:
+  double interval_, last_ = 0;
+};
+
 class Progress {
  public:
   explicit Progress(std::int64_t total_steps, bool enabled = true, double delay = 2.0, double interval = 2.0);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cobeam/core/log.hpp"
+#include "cobeam/core/progress.hpp"
 #include "cobeam/packing/force_biased.hpp"
 #include "cobeam/packing/packing_source.hpp"
 #include "cobeam/packing/radius_keys.hpp"
@@ -16,7 +17,8 @@ class ForceBiasedSource final : public PackingSource {
   std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string*) const override {
     FbSettings fb = settings_;
-    fb.progress = [target = fb.target_fraction](const FbProgress& pr) {
+    fb.progress = [target = fb.target_fraction, throttle = ProgressThrottle()](const FbProgress& pr) mutable {
+      if (!throttle.due(pr.seconds)) return;
       log::info(
           "packing: force-biased fraction {:.4f} of {:.4f} (outer {:.4f}), {} iterations ({:.3g} "
           "iterations/s), {:.0f} s",

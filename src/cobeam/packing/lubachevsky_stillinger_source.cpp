@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cobeam/core/log.hpp"
+#include "cobeam/core/progress.hpp"
 #include "cobeam/packing/lubachevsky_stillinger.hpp"
 #include "cobeam/packing/packing_source.hpp"
 #include "cobeam/packing/radius_keys.hpp"
@@ -18,9 +19,11 @@ class LubachevskyStillingerSource final : public PackingSource {
   std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string* provenance) const override {
     LsSettings ls = settings_;
-    ls.progress = [target = ls.target_fraction, last = LsProgress{}](const LsProgress& pr) mutable {
-      // ETA from the fraction's growth over the last report interval: the rate only falls as the
-      // pressure rises, so this is a lower bound, and it says so.
+    ls.progress = [target = ls.target_fraction, last = LsProgress{}, throttle = ProgressThrottle()](
+                      const LsProgress& pr) mutable {
+      if (!throttle.due(pr.seconds)) return;  // a line every 2 s, not every 1e5 events
+      // ETA from the fraction's growth since the last line: the rate only falls as the pressure
+      // rises, so this is a lower bound, and it says so.
       const double rate = pr.seconds > last.seconds ? (pr.fraction - last.fraction) / (pr.seconds - last.seconds) : 0;
       const std::string eta =
           rate > 0 ? fmt::format(", ETA >= {:.0f} s", std::max(0.0, target - pr.fraction) / rate) : std::string();
