@@ -52,7 +52,16 @@ def main():
         if a.lines:
             a.legend()
     n = summary["counts"]["particles"]
-    fig.suptitle(f"{n} particles, {summary['counts']['bonds']} bonds, dt = {summary['dt']:.3g} s")
+    if "dt" in summary:
+        solver = f"explicit, dt = {summary['dt']:.3g} s"
+    else:  # a static run: one row per equilibrium, drawn as points
+        solver = f"static solver, {summary['increments']} increment(s) (time = the load time)"
+        for a in ax.flat:
+            a.set_xlabel("load time (ms)")
+            for line in a.lines:
+                if line.get_linestyle() != "--":
+                    line.set_marker("o")
+    fig.suptitle(f"{n} particles, {summary['counts']['bonds']} bonds; {solver}")
     out = args.out or os.path.join(args.run_dir, "series.png")
     fig.savefig(out, dpi=110)
     print(out)

@@ -101,3 +101,24 @@ TEST(PlotSlice, MalformedFileNamesFileAndLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// tools/plot_series.py draws a static run (one row per equilibrium, no dt) as well as an explicit
+// one: it once failed with KeyError 'dt' on a static run.
+TEST(PlotSeries, DrawsStaticAndExplicitRuns) {
+  const fs::path dir = fs::temp_directory_path() / "cobeam_plot_series";
+  fs::remove_all(dir);
+  for (const std::string solver : {"static", "explicit"}) {
+    const fs::path out = dir / solver;
+    const auto run = shell(fmt::format("{} run {}/examples/01_silica_cte/case.toml --out {} --quiet "
+                                       "--set packing.ls.particles=300 --set 'solver=\"{}\"' --max-steps 200",
+                                       COBEAM_BINARY, COBEAM_SOURCE_DIR, out.string(), solver));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const auto plot = shell(fmt::format("{} {}/tools/plot_series.py {}", COBEAM_PYTHON, COBEAM_SOURCE_DIR, out.string()));
+    EXPECT_EQ(plot.exit_code, 0) << solver << ": " << plot.output;
+    EXPECT_GT(fs::file_size(out / "series.png"), 10000u) << solver;
+  }
+}
+
+}  // namespace
