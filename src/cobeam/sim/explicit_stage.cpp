@@ -6,6 +6,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cobeam/core/binary_archive.hpp"
 #include "cobeam/core/error.hpp"
@@ -53,15 +54,22 @@ ExplicitRun plan_explicit_run(const RunSettings& s, Model& model) {
 
 namespace {
 
-// Logs the damage counts when they changed since the last row.
-void log_damage_change(const DamageCounts& c, DamageCounts& logged, std::int64_t step, double temperature) {
-  if (c.removed_particles != logged.removed_particles || c.broken_bonds != logged.broken_bonds ||
-      c.springs_damaged != logged.springs_damaged || c.springs_broken != logged.springs_broken)
-    log::info(
-        "damage at step {}, dT = {:.5g} K: {} particles removed ({} orphans, mass fraction {:.3g}), "
-        "{} bonds broken, interface springs {} damaged / {} broken of {}",
-        step, temperature, c.removed_particles, c.orphan_particles, c.removed_mass_fraction, c.broken_bonds,
-        c.springs_damaged, c.springs_broken, c.springs_total);
+// Logs the damage counts when they changed since the last row, naming only what the case enables
+// (a removal criterion's particles, Rankine's beams, the springs) and what has happened.
+void log_damage_change(const DamageSettings& d, const DamageCounts& c, DamageCounts& logged, std::int64_t step,
+                       double temperature) {
+  if (c.removed_particles == logged.removed_particles && c.broken_bonds == logged.broken_bonds &&
+      c.springs_damaged == logged.springs_damaged && c.springs_broken == logged.springs_broken)
+    return;
+  std::vector<std::string> parts;
+  if (d.removal.enabled || c.removed_particles > 0)
+    parts.push_back(fmt::format("{} particles removed ({} orphans, mass fraction {:.3g})", c.removed_particles,
+                                c.orphan_particles, c.removed_mass_fraction));
+  if (d.rankine.enabled) parts.push_back(fmt::format("{} beams broken", c.broken_bonds));
+  if (c.springs_total > 0)
+    parts.push_back(fmt::format("interface springs {} damaged / {} broken of {}", c.springs_damaged, c.springs_broken,
+                                c.springs_total));
+  log::info("damage at step {}, dT = {:.5g} K: {}", step, temperature, fmt::join(parts, ", "));
   logged = c;
 }
 
@@ -184,7 +192,7 @@ class ExplicitLoop {
     if (damage_) observation.damage = damage_->counts();
     observation.faces = o.faces = measure_faces(model_.particles, boundary_.layers);
     o.cte = macro_cte(o.faces, o.temperature_change);
-    if (damage_) log_damage_change(*observation.damage, logged_, step, o.temperature_change);
+    if (damage_) log_damage_change(s_.damage, *observation.damage, logged_, step, o.temperature_change);
     return observation;
   }
 
