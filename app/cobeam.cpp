@@ -98,11 +98,11 @@ void print_results(const cobeam::RunResults& r, const std::string& out) {
   fmt::print("results in {}/ (summary.json, series.csv, particles.pvd)\n", out);
 }
 
-int run_command(const RunArgs& a) {
-  apply_common_options(a);
+// A resumable run (or its resumption) with its run.log: the results, or exit 4 when it was stopped.
+int run_logged(const RunArgs& a, const std::vector<std::string>& overrides, bool resume) {
   const cobeam::log::RunLog run_log;  // DIR/run.log, once the run has its folder
   try {
-    print_results(simulate_case(a, a.overrides, a.out, true), a.out);
+    print_results(simulate_case(a, overrides, a.out, true, resume), a.out);
   } catch (const cobeam::RunInterrupted& e) {
     cobeam::log::record(std::string("stopped: ") + e.what());
     return report_interrupted(e, a.out);
@@ -113,23 +113,18 @@ int run_command(const RunArgs& a) {
   return 0;
 }
 
+int run_command(const RunArgs& a) {
+  apply_common_options(a);
+  return run_logged(a, a.overrides, false);
+}
+
 // Continues the run in `a.out` from its checkpoint, with the case and options it was started with.
 int resume_command(RunArgs a) {
   apply_common_options(a);
   const cobeam::RunOrigin origin = cobeam::read_run_origin(a.out);
   a.case_file = origin.case_file.string();
   a.max_steps = origin.max_steps;
-  const cobeam::log::RunLog run_log;
-  try {
-    print_results(simulate_case(a, origin.overrides, a.out, true, true), a.out);
-  } catch (const cobeam::RunInterrupted& e) {
-    cobeam::log::record(std::string("stopped: ") + e.what());
-    return report_interrupted(e, a.out);
-  } catch (const std::exception& e) {
-    cobeam::log::record(std::string("error: ") + e.what());
-    throw;
-  }
-  return 0;
+  return run_logged(a, origin.overrides, true);
 }
 
 int sweep_command(const RunArgs& a, const std::string& param, const std::string& values) {

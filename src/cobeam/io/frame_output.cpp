@@ -49,7 +49,7 @@ class FrameWriter final : public OutputWriter {
   }
 
   bool due(std::int64_t step, std::int64_t last) const override {
-    return step == 0 || step == last || (every_ > 0 && step % every_ == 0);
+    return frame_due(every_, step, last);
   }
 
   void write(const WriterState& s) override {

@@ -44,6 +44,12 @@ inline bool observation_due(const OutputSettings& s, std::int64_t step, std::int
   return step % s.series_every == 0 || step == last;
 }
 
+/// Whether a frame is due at `step` of `last`: the first, the last, and every `every` steps (0:
+/// none between). The VTU frames and the slices share it, so slice N belongs to frame N.
+inline bool frame_due(std::int64_t every, std::int64_t step, std::int64_t last) {
+  return step == 0 || step == last || (every > 0 && step % every == 0);
+}
+
 /// What the run measured at a state it observes; the solve stages' outcome is made of it too.
 struct Observation {
   FaceMeasures faces;

@@ -30,7 +30,7 @@ class SliceWriter final : public OutputWriter {
 
   // At the frames' steps (io/frame_output.cpp), so that slice N belongs to frame N.
   bool due(std::int64_t step, std::int64_t last) const override {
-    return step == 0 || step == last || (every_ > 0 && step % every_ == 0);
+    return frame_due(every_, step, last);
   }
 
   void write(const WriterState& s) override {

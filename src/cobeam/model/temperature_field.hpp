@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/core/error.hpp"
 
 namespace cobeam {
@@ -61,5 +62,20 @@ class TemperatureField {
   double value_ = 0;            // K, when uniform
   std::vector<double> values_;  // K per particle, when not
 };
+
+/// A field in a checkpoint: its kind, then its one value or its values (at most `particles`).
+inline void save_field(const TemperatureField& f, ArchiveWriter& out) {
+  out.put<std::uint8_t>(f.uniform());
+  if (f.uniform())
+    out.put(f.uniform_value());
+  else
+    out.put(f.per_particle());
+}
+inline void restore_field(TemperatureField& f, ArchiveReader& in, std::size_t particles) {
+  if (in.get<std::uint8_t>("temperature field kind"))
+    f.set_uniform(in.get<double>("temperature field"));
+  else
+    f.set_per_particle(in.get_vector<double>("temperature field", particles));
+}
 
 }  // namespace cobeam

@@ -68,11 +68,7 @@ void save_model_state(const Model& m, ArchiveWriter& out) {
   const Particles& p = m.particles;
   out.put(p.position), out.put(p.velocity), out.put(p.orientation), out.put(p.angular_velocity);
   out.put(p.force), out.put(p.torque), out.put(p.alive);
-  out.put<std::uint8_t>(p.temperature.uniform());
-  if (p.temperature.uniform())
-    out.put(p.temperature.uniform_value());
-  else
-    out.put(p.temperature.per_particle());
+  save_field(p.temperature, out);
   out.put(m.bonds.broken);
   out.put(m.springs.state), out.put(m.springs.dissipated);
 }
@@ -82,10 +78,7 @@ void restore_model_state(Model& m, ArchiveReader& in) {
   in.get_into(p.position, "positions"), in.get_into(p.velocity, "velocities");
   in.get_into(p.orientation, "orientations"), in.get_into(p.angular_velocity, "angular velocities");
   in.get_into(p.force, "forces"), in.get_into(p.torque, "torques"), in.get_into(p.alive, "alive flags");
-  if (in.get<std::uint8_t>("temperature field kind"))
-    p.temperature.set_uniform(in.get<double>("temperature field"));
-  else
-    p.temperature.set_per_particle(in.get_vector<double>("temperature field", p.size()));
+  restore_field(p.temperature, in, p.size());
   in.get_into(m.bonds.broken, "broken flags");
   in.get_into(m.springs.state, "spring states"), in.get_into(m.springs.dissipated, "spring dissipation");
 }

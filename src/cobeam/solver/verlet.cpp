@@ -158,11 +158,7 @@ void VerletIntegrator::save(ArchiveWriter& out) const {
   out.put(steps_);
   out.put(time_);
   out.put(ledger_);
-  out.put<std::uint8_t>(last_temperature_.uniform());
-  if (last_temperature_.uniform())
-    out.put(last_temperature_.uniform_value());
-  else
-    out.put(last_temperature_.per_particle());
+  save_field(last_temperature_, out);
 }
 
 void VerletIntegrator::restore(ArchiveReader& in) {
@@ -171,10 +167,7 @@ void VerletIntegrator::restore(ArchiveReader& in) {
   if (time_ != static_cast<double>(steps_) * dt_)
     in.fail("integrator time", "the checkpoint's time is not its step count times this run's time step");
   ledger_ = in.get<EnergyLedger>("energy ledger");
-  if (in.get<std::uint8_t>("temperature field kind"))
-    last_temperature_.set_uniform(in.get<double>("temperature field"));
-  else
-    last_temperature_.set_per_particle(in.get_vector<double>("temperature field", model_.particles.size()));
+  restore_field(last_temperature_, in, model_.particles.size());
   kicked_ahead_ = false;
 }
 
