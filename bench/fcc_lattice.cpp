@@ -1,5 +1,5 @@
 // The end-to-end FCC lattice benchmark (the problem is in fcc_problem.hpp):
-// cobeam's explicit time loop on gen_lattice.py's lattice, as the peers run it. Reads
+// cobeam's explicit time loop on bench/peers/fcc_lattice.py's lattice, as the peers run it. Reads
 // PREFIX.spheres (+ .info, .bonds), builds the model through Packing -> build_model (failing when
 // the bonds are not exactly the generator's), sets the velocities and spins from the file, then
 // runs warm-up steps and N timed VerletIntegrator::step() calls: no damping, no constraints, dt

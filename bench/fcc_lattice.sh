@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The end-to-end FCC lattice benchmark: cobeam's time loop on the bonded
-# FCC cube of the peer benchmark kit (bench/fcc_lattice.cpp), and with --peers YADE and ESyS-Particle on
+# FCC cube of bench/peers/ (bench/fcc_lattice.cpp), and with --peers YADE and ESyS-Particle on
 # the same lattices in the same invocation, one repeat of every code after another so that all see
 # the same machine load. Prints a table of medians with the ratio to the best peer and writes
 # bench/out/fcc_lattice.json: [{code, M, particles, bonds, threads, seconds_per_step,
@@ -8,13 +8,12 @@
 #
 # Usage: bench/fcc_lattice.sh [--peers] [--sizes 40,74] [--threads 1,2] [--reps 3] [--steps N]
 #   --steps   timed steps of every cobeam run (default: 2e7 bond-steps per run, a few seconds:
-#             110 at M = 40, 17 at M = 74); the peers use run_peers.sh's own step counts.
-#   --peers   also runs $PEER_BENCH/run_peers.sh (M = 40 and 74 only: it has step counts for
-#             those) for the peers that are installed; it installs nothing.
-# Environment: PEER_BENCH (required: the folder of the peer benchmark kit, with gen_lattice.py,
-# which makes the lattices, and run_peers.sh; it is not part of this repository), BENCH_BUILD
-# (default build-bench), BENCH_JOBS (build jobs, default 2), BENCH_WORK (lattices and the peers'
-# results.jsonl, default bench/out).
+#             110 at M = 40, 17 at M = 74); the peers run about 1e8 bond-steps at one thread
+#             (400 YADE steps at M = 40), a fifth of that at two (see peer_steps below).
+#   --peers   also runs YADE (bench/peers/yade_fcc.py) and ESyS-Particle (bench/peers/esys_fcc.py)
+#             where they are installed, through bench/peers/run_peer.py; it installs nothing.
+# Environment: BENCH_BUILD (default build-bench), BENCH_JOBS (build jobs, default 2), BENCH_WORK
+# (the lattices and the peers' results.jsonl, default bench/out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -38,11 +37,6 @@ IFS=, read -r -a thread_list <<<"$threads"
 [[ $reps =~ ^[1-9][0-9]*$ ]] || usage
 [ -z "$steps" ] || [[ $steps =~ ^[1-9][0-9]*$ ]] || usage
 
-[ -n "${PEER_BENCH:-}" ] && [ -f "$PEER_BENCH/gen_lattice.py" ] || {
-  echo "set PEER_BENCH to the folder of the peer benchmark kit (it holds gen_lattice.py and run_peers.sh)" >&2
-  exit 2
-}
-peer_bench=$(cd "$PEER_BENCH" && pwd)
 out=bench/out
 work=$(mkdir -p "${BENCH_WORK:-$out}" && cd "${BENCH_WORK:-$out}" && pwd)
 mkdir -p "$out"
@@ -51,35 +45,36 @@ cmake -S bench -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build "$build" --target fcc_lattice -j"${BENCH_JOBS:-2}" > /dev/null
 bin="$build/fcc_lattice"
 
-# The lattices, from the peers' generator, named as run_peers.sh names them (so it reuses them).
+# The lattices every code reads (bench/peers/fcc_lattice.py), made once per size.
 /usr/bin/python3 -c "import numpy" 2> /dev/null ||
-  { echo "gen_lattice.py needs numpy: apt-get install python3-numpy" >&2; exit 2; }
+  { echo "bench/peers/fcc_lattice.py needs numpy: apt-get install python3-numpy" >&2; exit 2; }
 for M in "${size_list[@]}"; do
   [[ $M =~ ^[0-9]+$ ]] || usage
-  if [ ! -f "$work/fcc$M.spheres" ] || [ ! -f "$work/fcc$M.info" ]; then
-    /usr/bin/python3 "$peer_bench/gen_lattice.py" "$M" "$work/fcc$M"
+  if [ ! -f "$work/fcc$M.spheres" ] || [ ! -f "$work/fcc$M.info" ] || [ ! -f "$work/fcc$M.geo" ]; then
+    /usr/bin/python3 bench/peers/fcc_lattice.py "$M" "$work/fcc$M"
   fi
 done
 
-# Which peers can run here (run_peers.sh calls them through measure.py, which needs /usr/bin/time).
+# Which peers can run here.
 run_peers=()
-peer_sizes=()
 if [ $peers = 1 ]; then
   command -v yade > /dev/null && run_peers+=(yade)
   command -v esysparticle > /dev/null && command -v mpirun > /dev/null && run_peers+=(esys)
-  [ -x /usr/bin/time ] || run_peers=()
-  for M in "${size_list[@]}"; do
-    if [ "$M" = 40 ] || [ "$M" = 74 ]; then peer_sizes+=("$M"); else echo "peers: run_peers.sh has no step count for M = $M, skipped" >&2; fi
-  done
   if [ ${#run_peers[@]} = 0 ]; then
-    echo "peers: neither yade nor esysparticle (with mpirun and /usr/bin/time) is installed; to compare, install" >&2
-    echo "       them first: apt-get install -y yade esys-particle time python3-numpy. Going on with cobeam only." >&2
-  elif [ ${#peer_sizes[@]} = 0 ]; then
-    run_peers=()
+    echo "peers: neither yade nor esysparticle (with mpirun) is installed; to compare, install them" >&2
+    echo "       first: apt-get install -y yade esys-particle. Going on with cobeam only." >&2
   else
-    echo "peers: ${run_peers[*]} at M = ${peer_sizes[*]} (run_peers.sh, results in $work/results.jsonl)" >&2
+    echo "peers: ${run_peers[*]} (results in $work/results.jsonl)" >&2
   fi
 fi
+# A peer's timed steps: about 1e8 bond-steps at one thread (YADE's 2.2e6 bond-steps/s makes that
+# some 40 s), a fifth of it at two threads; ESyS-Particle, about twice as fast, 60 % of YADE's.
+peer_steps() {  # code bonds threads
+  local n=$(( 100000000 / $2 ))
+  [ "$1" = esys ] && n=$(( n * 6 / 10 ))
+  [ "$3" -gt 1 ] && n=$(( n / 5 ))
+  echo $(( n > 10 ? n : 10 ))
+}
 peer_results="$work/results.jsonl"
 peer_lines_before=$( [ -f "$peer_results" ] && wc -l < "$peer_results" || echo 0)
 
@@ -95,9 +90,14 @@ for ((rep = 1; rep <= reps; rep++)); do
       "$bin" --spheres "$work/fcc$M.spheres" --M "$M" --steps "$n" --warmup "$warmup" --threads "$T" | tee -a "$runs"
     done
   done
-  if [ ${#run_peers[@]} -gt 0 ]; then
-    BENCH_WORK="$work" "$peer_bench/run_peers.sh" "$rep" "${run_peers[*]}" "${peer_sizes[*]}" "${thread_list[*]}" || true
-  fi
+  for M in "${size_list[@]}"; do
+    bonds=$(awk '$1 == "bonds" {print $2}' "$work/fcc$M.info")
+    for code in "${run_peers[@]}"; do
+      for T in "${thread_list[@]}"; do
+        /usr/bin/python3 bench/peers/run_peer.py "$code" "$work/fcc$M" "$M" "$T" "$(peer_steps "$code" "$bonds" "$T")" "$peer_results"
+      done
+    done
+  done
 done
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 peer_runs="$out/fcc_lattice_peer_runs.jsonl"
@@ -114,13 +114,11 @@ for line in open(runs):
 failed = 0
 for line in open(peer_runs):
     r = json.loads(line)
-    code, M, T, _ = r["label"].split()  # "yade M=40 T=1 rep=1"
     if r.get("rc") != 0 or r.get("s_per_step") is None:
         failed += 1
         continue
-    # Peak RSS: the process tree's sum (ESyS runs one process per rank), else time -v's maximum.
-    rss_kb = r.get("tree_peak_rss_kB") or r.get("maxrss_kB") or 0
-    groups[(code, int(M[2:]), int(T[2:]))].append((int(r["N"]), int(r["bonds"]), r["s_per_step"], rss_kb / 1024))
+    # Peak RSS: the process tree's sum (ESyS runs one process per rank).
+    groups[(r["code"], r["M"], r["threads"])].append((int(r["N"]), int(r["bonds"]), r["s_per_step"], r["peak_rss_kb"] / 1024))
 records = []
 for (code, M, T), rs in groups.items():
     sps = statistics.median(x[2] for x in rs)

@@ -31,7 +31,7 @@ Box bounding_box(const Packing& p) {
 
 std::map<std::string, std::string> read_info(const std::string& path) {
   std::ifstream in(path);
-  if (!in) fail("cannot open " + path + " (written by gen_lattice.py next to the .spheres file)");
+  if (!in) fail("cannot open " + path + " (written by bench/peers/fcc_lattice.py next to the .spheres file)");
   std::map<std::string, std::string> info;
   std::string key, value;
   while (in >> key >> value) info[key] = value;
@@ -102,7 +102,7 @@ FccLattice make_fcc_lattice(int M, std::uint64_t seed) {
   lattice.M = M;
   lattice.source = "in-process";
   const double R = fcc_radius;
-  const double h = std::sqrt(2.0) * R;  // gen_lattice.py: points (i, j, k), i + j + k even, spacing h
+  const double h = std::sqrt(2.0) * R;  // bench/peers/fcc_lattice.py: points (i, j, k), i + j + k even, spacing h
   const auto m = static_cast<std::size_t>(M);
   std::vector<std::int64_t> id(m * m * m, -1);
   auto at = [m](int i, int j, int k) {

@@ -1,9 +1,9 @@
 #pragma once
-// The bonded FCC benchmark problem, the same for cobeam and the peers (the peer benchmark kit's,
+// The bonded FCC benchmark problem, the same for cobeam and the peers (bench/peers/,
 // bench/fcc_lattice.sh): an FCC cube of M^3/2 touching spheres (R = 1 mm, nearest-neighbour
 // distance 2R), every touching pair bonded, random velocities (+-0.01 m/s per component) and spins
 // (+-10 rad/s), no damping, no gravity, dt = 1e-7 s, rho = 2500 kg/m^3, bond E = 1e9 Pa.
-// The lattice comes from gen_lattice.py's files or is built here the same way; the model goes
+// The lattice comes from bench/peers/fcc_lattice.py's files or is built here the same way; the model goes
 // through the production path (Packing -> build_model), checked against the generator's bonds.
 #include <array>
 #include <cstdint>
@@ -38,11 +38,11 @@ struct FccLattice {
   std::string source;                               // file or "in-process"
 };
 
-/// Reads PREFIX.spheres (gen_lattice.py: "id x y z r vx vy vz wx wy wz"), PREFIX.info ("M", "N",
+/// Reads PREFIX.spheres (bench/peers/fcc_lattice.py: "id x y z r vx vy vz wx wy wz"), PREFIX.info ("M", "N",
 /// "bonds") and, when present, PREFIX.bonds ("i j"). Throws std::runtime_error naming the file.
 FccLattice read_fcc_lattice(const std::string& spheres_path);
 
-/// The lattice gen_lattice.py builds, in-process: the same positions (same arithmetic), ids and
+/// The lattice bench/peers/fcc_lattice.py builds, in-process: the same positions (same arithmetic), ids and
 /// bonds; the velocities and spins are uniform with the same amplitudes but from std::mt19937_64,
 /// not numpy's stream, so they differ from the peers' values (a kernel timing does not care).
 FccLattice make_fcc_lattice(int M, std::uint64_t seed = 12345);

@@ -7,7 +7,7 @@
 // Counters: items = bonds (items_per_second = bonds/s; time_per_bond, in s in the JSON output),
 // bytes = the byte model below (bytes_per_second, in 2^30 B/s on the console).
 // The lattice: built in-process (fcc_problem.cpp; COBEAM_FCC_M=m for another size) or read from
-// gen_lattice.py's files with COBEAM_FCC_SPHERES=PREFIX.spheres. Before timing, 20 undamped steps
+// bench/peers/fcc_lattice.py's files with COBEAM_FCC_SPHERES=PREFIX.spheres. Before timing, 20 undamped steps
 // bend and twist the bonds (the undeformed state would take the kernel's zero-angle shortcut).
 //
 // Byte model (compulsory traffic: every array element the pass touches counted once per call, as
