@@ -1,5 +1,5 @@
-// ParaView output: base64 encoder, .vtu/.pvd files read back independently with Python (meshio for
-// the .vtu content, xml.etree and base64 for the raw layout and the .pvd), and I/O failures.
+// ParaView output: .vtu/.pvd files read back independently with Python (meshio for the .vtu
+// content; xml.etree and struct for the raw appended layout and the .pvd), and I/O failures.
 #include "cobeam/io/vtu_writer.hpp"
 
 #include <gtest/gtest.h>
@@ -25,7 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using cobeam::Mat3;
 using cobeam::Vec3;
-using cobeam::io::base64_encode;
 using cobeam::io::BondLine;
 using cobeam::io::PointField;
 using cobeam::io::PvdSeries;
@@ -33,7 +32,7 @@ using cobeam::io::write_particles_vtu;
 
 // Exit code 3: numpy or meshio missing. Exit code 1: a mismatch (each one printed).
 constexpr const char* kCheckScript = R"PY(
-import base64, json, os, struct, sys
+import json, os, struct, sys
 import xml.etree.ElementTree as ET
 try:
     import numpy as np
@@ -108,9 +107,18 @@ for vtu in exp["vtu"]:
     if m is not None:
         check_mesh(path, n, vtu, m)
 
-    # The raw layout, independently of meshio (a compressed file: meshio's reading alone).
+    # The raw layout, independently of meshio (a compressed file: meshio's reading alone). The
+    # XML ends where the raw block begins: parse it with the closing tags the block cuts off.
     names = [f["name"] for f in vtu["fields"]]
-    root = ET.parse(path).getroot()
+    data = open(path, "rb").read()
+    marker = b'<AppendedData encoding="raw">'
+    if not check(data.count(marker) == 1, f"{path}: {data.count(marker)} raw AppendedData blocks"):
+        continue
+    head, block = data.split(marker)
+    start = block.index(b"_") + 1
+    check(block.endswith(b"\n  </AppendedData>\n</VTKFile>\n"), f"{path}: the file does not end after the block")
+    block = block[start:block.rindex(b"\n  </AppendedData>")]
+    root = ET.fromstring(head + b"</VTKFile>")
     if vtu.get("compressed"):
         check(root.get("compressor") == "vtkZLibDataCompressor", f"{path}: compressor {root.get('compressor')}")
         continue
@@ -125,17 +133,16 @@ for vtu in exp["vtu"]:
     check(piece.find("CellData") is None, f"{path}: unexpected CellData")
     check([d.get("Name") for d in piece.findall("./PointData/DataArray")] == names,
           f"{path}: PointData order {[d.get('Name') for d in piece.findall('./PointData/DataArray')]}")
+    # The arrays tile the block: each offset is where the previous array's bytes end.
+    at = 0
     for da in root.iter("DataArray"):
         label = f"{path}: DataArray '{da.get('Name')}'"
-        check(da.get("format") == "binary", f"{label}: format {da.get('format')}")
-        try:
-            raw = base64.b64decode((da.text or "").strip(), validate=True)
-        except Exception as e:
-            errors.append(f"{label}: invalid base64: {e!r}")
-            continue
-        if check(len(raw) >= 8, f"{label}: shorter than the 8-byte header"):
-            (nbytes,) = struct.unpack("<Q", raw[:8])
-            check(nbytes == len(raw) - 8, f"{label}: header says {nbytes} bytes, block has {len(raw) - 8}")
+        check(da.get("format") == "appended", f"{label}: format {da.get('format')}")
+        check(int(da.get("offset")) == at, f"{label}: offset {da.get('offset')}, the previous array ends at {at}")
+        if check(at + 8 <= len(block), f"{label}: the block ends before its 8-byte header"):
+            (nbytes,) = struct.unpack("<Q", block[at:at + 8])
+            at += 8 + nbytes
+    check(at == len(block), f"{path}: the arrays take {at} bytes of the {len(block)}-byte block")
     for f in vtu["fields"]:
         da = piece.find(f"./PointData/DataArray[@Name='{f['name']}']")
         if not check(da is not None, f"{path}: no DataArray '{f['name']}' in the XML"):
@@ -203,21 +210,6 @@ class VtuWriterTest : public ::testing::Test {
   }
   fs::path dir_;
 };
-
-TEST(Base64, Rfc4648TestVectors) {
-  EXPECT_EQ(base64_encode(""), "");
-  EXPECT_EQ(base64_encode("f"), "Zg==");
-  EXPECT_EQ(base64_encode("fo"), "Zm8=");
-  EXPECT_EQ(base64_encode("foo"), "Zm9v");
-  EXPECT_EQ(base64_encode("foob"), "Zm9vYg==");
-  EXPECT_EQ(base64_encode("fooba"), "Zm9vYmE=");
-  EXPECT_EQ(base64_encode("foobar"), "Zm9vYmFy");
-}
-
-TEST(Base64, HighBytesUseThePlusAndSlashCharacters) {
-  const std::vector<std::uint8_t> bytes = {0xfb, 0xff, 0xbf, 0x00, 0xff};
-  EXPECT_EQ(base64_encode(std::span<const std::uint8_t>(bytes)), "+/+/AP8=");
-}
 
 TEST_F(VtuWriterTest, FilesReadBackExactlyWithMeshio) {
   constexpr std::size_t n = 5;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <set>
 #include <system_error>
 #include <type_traits>
@@ -25,41 +26,6 @@ static_assert(std::endian::native == std::endian::little ||
                   std::endian::native == std::endian::big,
               "mixed-endian hosts are not supported");
 static_assert(sizeof(Vec3) == 3 * sizeof(double));
-
-// ---------------------------------------------------------------------------------------------
-// base64 (RFC 4648)
-
-constexpr char kBase64Alphabet[] =
-    "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-/// Encodes `n` bytes (a multiple of 3) into 4 * n / 3 characters at `out`.
-void encode_triplets(const std::uint8_t* in, std::size_t n, char* out) {
-  for (std::size_t i = 0; i < n; i += 3) {
-    const std::uint32_t v = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) |
-                            std::uint32_t{in[i + 2]};
-    *out++ = kBase64Alphabet[(v >> 18) & 0x3f];
-    *out++ = kBase64Alphabet[(v >> 12) & 0x3f];
-    *out++ = kBase64Alphabet[(v >> 6) & 0x3f];
-    *out++ = kBase64Alphabet[v & 0x3f];
-  }
-}
-
-/// Encodes the final 1 or 2 bytes into 4 characters with '=' padding.
-void encode_tail(const std::uint8_t* in, std::size_t n, char* out) {
-  const std::uint32_t v = (std::uint32_t{in[0]} << 16) | (n > 1 ? std::uint32_t{in[1]} << 8 : 0u);
-  out[0] = kBase64Alphabet[(v >> 18) & 0x3f];
-  out[1] = kBase64Alphabet[(v >> 12) & 0x3f];
-  out[2] = n > 1 ? kBase64Alphabet[(v >> 6) & 0x3f] : '=';
-  out[3] = '=';
-}
-
-std::string encode(const std::uint8_t* in, std::size_t n) {
-  const std::size_t full = n - n % 3;
-  std::string out((n + 2) / 3 * 4, '\0');
-  encode_triplets(in, full, out.data());
-  if (full < n) encode_tail(in + full, n - full, out.data() + full / 3 * 4);
-  return out;
-}
 
 // ---------------------------------------------------------------------------------------------
 // A file written under path + ".tmp" and renamed over path on commit(); removed if not committed.
@@ -82,10 +48,6 @@ class AtomicFile {
     if (file_ != nullptr) std::fclose(file_);
     if (!committed_) std::remove(tmp_.c_str());
   }
-
-  /// Whether the DataArrays written to it are zlib-compressed (a VTU file's choice).
-  bool compressed() const { return compressed_; }
-  void set_compressed(bool on) { compressed_ = on; }
 
   void write(std::string_view s) {
     errno = 0;
@@ -120,80 +82,26 @@ class AtomicFile {
   std::string what_;
   std::FILE* file_ = nullptr;
   bool committed_ = false;
-  bool compressed_ = false;
-};
-
-// ---------------------------------------------------------------------------------------------
-// Streaming base64 into an AtomicFile.
-
-class Base64Stream {
- public:
-  explicit Base64Stream(AtomicFile& file) : file_(file) { buf_.reserve(kBufferChars + 4); }
-
-  void put(const std::uint8_t* p, std::size_t n) {
-    if (pending_count_ > 0) {
-      while (pending_count_ < 3 && n > 0) {
-        pending_[pending_count_++] = *p++;
-        --n;
-      }
-      if (pending_count_ < 3) return;
-      append_triplets(pending_, 3);
-      pending_count_ = 0;
-    }
-    std::size_t full = n - n % 3;
-    while (full > 0) {
-      const std::size_t chunk = std::min(full, kChunkBytes);
-      append_triplets(p, chunk);
-      p += chunk;
-      n -= chunk;
-      full -= chunk;
-    }
-    while (n > 0) {
-      pending_[pending_count_++] = *p++;
-      --n;
-    }
-  }
-
-  /// Pads the last group and writes out everything buffered.
-  void finish() {
-    if (pending_count_ > 0) {
-      const std::size_t old = buf_.size();
-      buf_.resize(old + 4);
-      encode_tail(pending_, pending_count_, buf_.data() + old);
-      pending_count_ = 0;
-    }
-    file_.write(buf_);
-    buf_.clear();
-  }
-
- private:
-  static constexpr std::size_t kChunkBytes = 3 * 16384;
-  static constexpr std::size_t kBufferChars = kChunkBytes / 3 * 4;
-
-  void append_triplets(const std::uint8_t* p, std::size_t n) {
-    const std::size_t old = buf_.size();
-    buf_.resize(old + n / 3 * 4);
-    encode_triplets(p, n, buf_.data() + old);
-    if (buf_.size() >= kBufferChars) {
-      file_.write(buf_);
-      buf_.clear();
-    }
-  }
-
-  AtomicFile& file_;
-  std::string buf_;
-  std::uint8_t pending_[3] = {0, 0, 0};
-  std::size_t pending_count_ = 0;
 };
 
 /// Bytes kept in memory, to be compressed.
 class ByteBuffer {
  public:
   void put(const std::uint8_t* p, std::size_t n) { bytes_.insert(bytes_.end(), p, p + n); }
-  const std::vector<std::uint8_t>& bytes() const { return bytes_; }
+  std::vector<std::uint8_t>& bytes() { return bytes_; }
 
  private:
   std::vector<std::uint8_t> bytes_;
+};
+
+/// Bytes written straight into the file (its stdio buffer).
+class FileSink {
+ public:
+  explicit FileSink(AtomicFile& file) : file_(file) {}
+  void put(const std::uint8_t* p, std::size_t n) { file_.write({reinterpret_cast<const char*>(p), n}); }
+
+ private:
+  AtomicFile& file_;
 };
 
 /// Appends `count` values as little-endian bytes.
@@ -248,14 +156,14 @@ std::string xml_escape(std::string_view s) {
   return out;
 }
 
-// zlib blocks of 64 KiB (VTK's layout for vtkZLibDataCompressor: a header of UInt64 block count,
-// block size, last block's size and each block's compressed size, base64 encoded on its own, then
-// the compressed blocks, base64 encoded). Blocks are compressed in parallel, each on its own, so
-// the file is the same bytes for any thread count. Level 1: frames of millions of particles
-// compress at the speed of the disk rather than a tenth of it.
+// zlib blocks of 64 KiB (VTK's layout for vtkZLibDataCompressor: UInt64 block count, block
+// size, last block's size and each block's compressed size, then the compressed blocks). Blocks
+// are compressed in parallel, each on its own, so the file is the same bytes for any thread
+// count. Level 1: frames of millions of particles compress at the speed of the disk rather than
+// a tenth of it.
 constexpr std::size_t kZlibBlock = 65536;
 
-void write_compressed(AtomicFile& file, const std::vector<std::uint8_t>& raw) {
+std::vector<std::uint8_t> compress_blocks(const std::vector<std::uint8_t>& raw) {
   const std::size_t blocks = (raw.size() + kZlibBlock - 1) / kZlibBlock;
   std::vector<std::vector<std::uint8_t>> packed(blocks);
   const auto nb = static_cast<std::ptrdiff_t>(blocks);
@@ -273,43 +181,78 @@ void write_compressed(AtomicFile& file, const std::vector<std::uint8_t>& raw) {
   std::vector<std::uint64_t> header{blocks, kZlibBlock, blocks == 0 ? 0 : raw.size() - (blocks - 1) * kZlibBlock};
   if (blocks > 0 && header[2] == 0) header[2] = kZlibBlock;
   for (const auto& p : packed) header.push_back(p.size());
-  Base64Stream head(file);
-  put_values(head, header.data(), header.size());
-  head.finish();
-  Base64Stream body(file);
-  for (const auto& p : packed) body.put(p.data(), p.size());
-  body.finish();
+  ByteBuffer out;
+  put_values(out, header.data(), header.size());
+  for (const auto& p : packed) out.put(p.data(), p.size());
+  return std::move(out.bytes());
 }
 
-/// Writes one inline binary DataArray of `count` values of type T; `fill` puts the values.
-template <typename T, typename Fill>
-void write_data_array(AtomicFile& file, std::string_view name, int components, std::size_t count,
-                      Fill&& fill) {
-  std::string open = fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", vtk_type_name<T>(),
-                                 xml_escape(name));
-  if (components != 1) open += fmt::format(" NumberOfComponents=\"{}\"", components);
-  open += " format=\"binary\">";
-  file.write(open);
-  if (file.compressed()) {
-    ByteBuffer raw;
-    fill(raw);
-    write_compressed(file, raw.bytes());
-  } else {
-    Base64Stream b64(file);
-    const std::uint64_t byte_count = static_cast<std::uint64_t>(count) * sizeof(T);
-    put_values(b64, &byte_count, 1);
-    fill(b64);
-    b64.finish();
+// The XML of a VTU file and the raw block appended after it (<AppendedData encoding="raw">):
+// every DataArray is format="appended" with its byte offset into the block. Raw bytes, not
+// base64: a third smaller and nothing to encode. Compressed arrays are compressed as they are
+// added and held until write(): the frame's compressed size in memory. Uncompressed arrays
+// keep only their fill function and stream into the file.
+class AppendedArrays {
+ public:
+  explicit AppendedArrays(bool compress) : compress_(compress) {}
+
+  void text(std::string_view s) { xml_ += s; }
+
+  /// One DataArray of `count` values of type T; `fill(sink)` puts them (it must stay valid until
+  /// write(): capture by value what it reads).
+  template <typename T, typename Fill>
+  void add(std::string_view name, int components, std::size_t count, Fill fill) {
+    xml_ += fmt::format("        <DataArray type=\"{}\" Name=\"{}\"", vtk_type_name<T>(), xml_escape(name));
+    if (components != 1) xml_ += fmt::format(" NumberOfComponents=\"{}\"", components);
+    xml_ += fmt::format(" format=\"appended\" offset=\"{}\"/>\n", offset_);
+    Payload payload;
+    if (compress_) {
+      ByteBuffer raw;
+      fill(raw);
+      payload.bytes = compress_blocks(raw.bytes());
+      payload.size = payload.bytes.size();
+    } else {
+      payload.size = sizeof(std::uint64_t) + count * sizeof(T);
+      payload.stream = [fill, count](FileSink& sink) {
+        const std::uint64_t byte_count = static_cast<std::uint64_t>(count) * sizeof(T);
+        put_values(sink, &byte_count, 1);
+        fill(sink);
+      };
+    }
+    offset_ += payload.size;
+    payloads_.push_back(std::move(payload));
   }
-  file.write("</DataArray>\n");
-}
+
+  /// The XML so far, then the appended block and the file's closing tag.
+  void write(AtomicFile& file) const {
+    file.write(xml_);
+    file.write("  <AppendedData encoding=\"raw\">\n   _");
+    FileSink sink(file);
+    for (const Payload& p : payloads_) {
+      if (p.stream) p.stream(sink);
+      else sink.put(p.bytes.data(), p.bytes.size());
+    }
+    file.write("\n  </AppendedData>\n</VTKFile>\n");
+  }
+
+ private:
+  struct Payload {
+    std::uint64_t size = 0;
+    std::vector<std::uint8_t> bytes;          // compressed
+    std::function<void(FileSink&)> stream;  // raw
+  };
+  bool compress_;
+  std::string xml_;
+  std::uint64_t offset_ = 0;
+  std::vector<Payload> payloads_;
+};
 
 // One value per cell of a field given per bond: the vertex cells' `leading` values are 0.
 template <typename Elem>
-void write_bond_field(AtomicFile& file, const PointField& field, std::span<const Elem> span, std::size_t leading) {
+void add_bond_field(AppendedArrays& arrays, const PointField& field, std::span<const Elem> span, std::size_t leading) {
   const auto c = static_cast<std::size_t>(field.components);
   const std::size_t count = leading * c + field.value_count();
-  auto value = [&](std::size_t k) -> double {
+  auto value = [span, leading, c](std::size_t k) -> double {
     if (k < leading * c) return 0.0;
     k -= leading * c;
     if constexpr (std::is_same_v<Elem, Vec3>) {
@@ -321,34 +264,29 @@ void write_bond_field(AtomicFile& file, const PointField& field, std::span<const
     }
   };
   using Out = std::conditional_t<std::is_same_v<Elem, Vec3> || std::is_same_v<Elem, Mat3>, double, Elem>;
-  write_data_array<Out>(file, field.name, field.components, count,
-                        [&](auto& out) { put_generated<Out>(out, count, value); });
+  arrays.add<Out>(field.name, field.components, count,
+                  [count, value](auto& out) { put_generated<Out>(out, count, value); });
 }
 
-void write_field(AtomicFile& file, const PointField& field) {
+void add_field(AppendedArrays& arrays, const PointField& field) {
   const std::size_t count = field.value_count();
   std::visit(
       [&](const auto& span) {
         using Elem = typename std::decay_t<decltype(span)>::value_type;
         if constexpr (std::is_same_v<Elem, Vec3>) {
-          write_data_array<double>(file, field.name, field.components, count,
-                                   [&](auto& out) {
-                                     put_generated<double>(out, count, [&](std::size_t k) {
-                                       return span[k / 3][static_cast<Eigen::Index>(k % 3)];
-                                     });
-                                   });
+          arrays.add<double>(field.name, field.components, count, [span, count](auto& out) {
+            put_generated<double>(out, count,
+                                  [span](std::size_t k) { return span[k / 3][static_cast<Eigen::Index>(k % 3)]; });
+          });
         } else if constexpr (std::is_same_v<Elem, Mat3>) {
-          write_data_array<double>(
-              file, field.name, field.components, count, [&](auto& out) {
-                put_generated<double>(out, count, [&](std::size_t k) {
-                  const auto row = static_cast<Eigen::Index>(k % 9 / 3);
-                  const auto col = static_cast<Eigen::Index>(k % 3);
-                  return span[k / 9](row, col);
-                });
-              });
+          arrays.add<double>(field.name, field.components, count, [span, count](auto& out) {
+            put_generated<double>(out, count, [span](std::size_t k) {
+              return span[k / 9](static_cast<Eigen::Index>(k % 9 / 3), static_cast<Eigen::Index>(k % 3));
+            });
+          });
         } else {
-          write_data_array<Elem>(file, field.name, field.components, count,
-                                 [&](auto& out) { put_values(out, span.data(), count); });
+          arrays.add<Elem>(field.name, field.components, count,
+                           [span, count](auto& out) { put_values(out, span.data(), count); });
         }
       },
       field.data);
@@ -439,53 +377,48 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
                                << ") refers past the " << n << " particles");
   const std::size_t n_cells = n + bonds.size();
 
-  AtomicFile file(path, "VTU file");
-  file.set_compressed(options.compress);
-  file.write(fmt::format(
+  AppendedArrays arrays(options.compress);
+  arrays.text(fmt::format(
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
       "header_type=\"UInt64\"{}>\n"
       "  <UnstructuredGrid>\n",
       options.compress ? " compressor=\"vtkZLibDataCompressor\"" : ""));
-  file.write(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n_cells));
+  arrays.text(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n_cells));
 
-  file.write("      <PointData>\n");
-  for (const PointField& f : fields) write_field(file, f);
-  file.write("      </PointData>\n");
+  arrays.text("      <PointData>\n");
+  for (const PointField& f : fields) add_field(arrays, f);
+  arrays.text("      </PointData>\n");
   if (!options.bond_fields.empty()) {
-    file.write("      <CellData>\n");
+    arrays.text("      <CellData>\n");
     for (const PointField& f : options.bond_fields)
-      std::visit([&](const auto& span) { write_bond_field(file, f, span, n); }, f.data);
-    file.write("      </CellData>\n");
+      std::visit([&](const auto& span) { add_bond_field(arrays, f, span, n); }, f.data);
+    arrays.text("      </CellData>\n");
   }
 
-  file.write("      <Points>\n");
-  write_field(file, PointField::vector("Points", positions));
-  file.write("      </Points>\n");
+  arrays.text("      <Points>\n");
+  add_field(arrays, PointField::vector("Points", positions));
+  arrays.text("      </Points>\n");
 
-  file.write("      <Cells>\n");
-  write_data_array<std::int64_t>(file, "connectivity", 1, n + 2 * bonds.size(),
-                                 [&](auto& out) {
-                                   put_generated<std::int64_t>(
-                                       out, n + 2 * bonds.size(), [&](std::size_t k) {
-                                         return k < n ? k : bonds[(k - n) / 2][(k - n) % 2];
-                                       });
-                                 });
-  write_data_array<std::int64_t>(file, "offsets", 1, n_cells, [&](auto& out) {
-    put_generated<std::int64_t>(out, n_cells, [&](std::size_t c) {
-      return c < n ? c + 1 : n + 2 * (c - n + 1);
+  arrays.text("      <Cells>\n");
+  arrays.add<std::int64_t>("connectivity", 1, n + 2 * bonds.size(), [n, bonds](auto& out) {
+    put_generated<std::int64_t>(out, n + 2 * bonds.size(), [n, bonds](std::size_t k) -> std::int64_t {
+      return static_cast<std::int64_t>(k < n ? k : bonds[(k - n) / 2][(k - n) % 2]);
     });
   });
-  write_data_array<std::uint8_t>(file, "types", 1, n_cells, [&](auto& out) {
-    put_generated<std::uint8_t>(out, n_cells,
-                                [&](std::size_t c) { return c < n ? kVtkVertex : kVtkLine; });
+  arrays.add<std::int64_t>("offsets", 1, n_cells, [n, n_cells](auto& out) {
+    put_generated<std::int64_t>(out, n_cells, [n](std::size_t c) { return c < n ? c + 1 : n + 2 * (c - n + 1); });
   });
-  file.write("      </Cells>\n");
-
-  file.write(
+  arrays.add<std::uint8_t>("types", 1, n_cells, [n, n_cells](auto& out) {
+    put_generated<std::uint8_t>(out, n_cells, [n](std::size_t c) { return c < n ? kVtkVertex : kVtkLine; });
+  });
+  arrays.text("      </Cells>\n");
+  arrays.text(
       "    </Piece>\n"
-      "  </UnstructuredGrid>\n"
-      "</VTKFile>\n");
+      "  </UnstructuredGrid>\n");
+
+  AtomicFile file(path, "VTU file");
+  arrays.write(file);
   file.commit();
 }
 
@@ -524,17 +457,6 @@ void PvdSeries::rewrite() const {
   AtomicFile file(path_, "ParaView collection");
   file.write(text);
   file.commit();
-}
-
-// -------------------------------------------------------------------------------------------------
-// base64
-
-std::string base64_encode(std::span<const std::uint8_t> bytes) {
-  return encode(bytes.data(), bytes.size());
-}
-
-std::string base64_encode(std::string_view bytes) {
-  return encode(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
 }
 
 }  // namespace cobeam::io

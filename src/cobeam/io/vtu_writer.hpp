@@ -2,10 +2,11 @@
 // ParaView output: particle frames as VTK XML UnstructuredGrid files (.vtu) and a ParaView
 // collection file (.pvd) that lists the frames with their times.
 //
-// Every DataArray is written inline as format="binary" with header_type="UInt64": zlib-compressed
-// in blocks by default (VtuOptions), else one block, i.e. the 8-byte little-endian byte count
-// followed by the raw little-endian values, the whole base64 encoded. Files are written to `path + ".tmp"` and renamed over `path`, so a crash never
-// leaves a truncated file under the real name. I/O failures throw cobeam::UserError naming the
+// Every DataArray is format="appended": its bytes follow the XML in one raw <AppendedData> block
+// (no base64), header_type="UInt64", little-endian; zlib-compressed in blocks by default
+// (VtuOptions), else the 8-byte byte count followed by the values. Files are written to
+// `path + ".tmp"` and renamed over `path`, so a crash never leaves a truncated file under the
+// real name. I/O failures throw cobeam::UserError naming the
 // path and the OS reason; inconsistent arguments (sizes, component counts, bond indices) are
 // programming errors and throw cobeam::InternalError.
 #include <array>
@@ -94,9 +95,5 @@ class PvdSeries {
   std::string path_;
   std::vector<Frame> frames_;
 };
-
-/// Standard base64 (RFC 4648, alphabet A-Z a-z 0-9 + /, '=' padding, no line breaks).
-std::string base64_encode(std::span<const std::uint8_t> bytes);
-std::string base64_encode(std::string_view bytes);
 
 }  // namespace cobeam::io
