@@ -1,6 +1,7 @@
 #include "cobeam/calibrate/inverse.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -34,12 +35,19 @@ CalibrationResult calibrate_material(const Packing& packing, const Material& mat
   CalibrationResult result;
   Material trial = material;
   trial.youngs_modulus_micro = youngs_target;  // any value: E is linear in E_mu, nu independent of it
+  // The two ends of the bracket, the search, and the check: the most evaluations there can be.
+  const int most = 2 + o.max_iterations + 1;
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto evaluate = [&](double r) {
     trial.radius_ratio = r;
     result.search.push_back(measure_macro(packing, trial, build, o.tensile));
     const MacroMeasurement& m = result.search.back();
-    log::info("  r_mu = {:.5f}: nu = {:.4f} (x {:.4f}, y {:.4f}, z {:.4f}), E/E_mu = {:.4f}", r, m.mean_poisson_ratio(),
-              m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z(), m.mean_youngs_modulus() / youngs_target);
+    const auto done = static_cast<double>(result.search.size());
+    log::info("  r_mu = {:.5f}: nu = {:.4f} (x {:.4f}, y {:.4f}, z {:.4f}), E/E_mu = {:.4f}; evaluation {} of at "
+              "most {}, {:.0f} s ({:.0f} s each)",
+              r, m.mean_poisson_ratio(), m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z(),
+              m.mean_youngs_modulus() / youngs_target, result.search.size(), most, elapsed(), elapsed() / done);
     return m.mean_poisson_ratio() - poisson_target;
   };
 

@@ -13,11 +13,11 @@ namespace {
 
 class ForceBiasedSource final : public PackingSource {
  public:
-  explicit ForceBiasedSource(FbSettings settings) : settings_(std::move(settings)) {}
+  ForceBiasedSource(FbSettings settings, bool progress) : settings_(std::move(settings)), progress_(progress) {}
   std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string*) const override {
     FbSettings fb = settings_;
-    fb.progress = [target = fb.target_fraction, throttle = ProgressThrottle()](const FbProgress& pr) mutable {
+    if (progress_) fb.progress = [target = fb.target_fraction, throttle = ProgressThrottle()](const FbProgress& pr) mutable {
       if (!throttle.due(pr.seconds)) return;
       log::info(
           "packing: force-biased fraction {:.4f} of {:.4f} (outer {:.4f}), {} iterations ({:.3g} "
@@ -32,6 +32,7 @@ class ForceBiasedSource final : public PackingSource {
 
  private:
   FbSettings settings_;
+  bool progress_;
 };
 
 }  // namespace
@@ -68,7 +69,7 @@ Component<PackingSourcePtr> force_biased_source_component() {
                        fmt::format("must exceed packing.fb.target_fraction ({})", fb.target_fraction));
         fb.box = common.box;
         fb.seed = common.seed;
-        return std::make_shared<ForceBiasedSource>(fb);
+        return std::make_shared<ForceBiasedSource>(fb, common.progress);
       }};
 }
 

@@ -15,11 +15,12 @@ namespace {
 
 class LubachevskyStillingerSource final : public PackingSource {
  public:
-  explicit LubachevskyStillingerSource(LsSettings settings) : settings_(std::move(settings)) {}
+  LubachevskyStillingerSource(LsSettings settings, bool progress)
+      : settings_(std::move(settings)), progress_(progress) {}
   std::size_t particle_estimate() const override { return settings_.particles; }
   Packing make(std::string* provenance) const override {
     LsSettings ls = settings_;
-    ls.progress = [target = ls.target_fraction, last = LsProgress{}, throttle = ProgressThrottle()](
+    if (progress_) ls.progress = [target = ls.target_fraction, last = LsProgress{}, throttle = ProgressThrottle()](
                       const LsProgress& pr) mutable {
       if (!throttle.due(pr.seconds)) return;  // a line every 2 s, not every 1e5 events
       // ETA from the fraction's growth since the last line: the rate only falls as the pressure
@@ -42,6 +43,7 @@ class LubachevskyStillingerSource final : public PackingSource {
 
  private:
   LsSettings settings_;
+  bool progress_;
 };
 
 }  // namespace
@@ -69,7 +71,7 @@ Component<PackingSourcePtr> lubachevsky_stillinger_source_component() {
             ls.periodic = false;  // walled: the boundary conditions need flat faces
             ls.box = common.box;
             ls.seed = common.seed;
-            return std::make_shared<LubachevskyStillingerSource>(ls);
+            return std::make_shared<LubachevskyStillingerSource>(ls, common.progress);
           }};
 }
 

@@ -52,6 +52,8 @@ PackingCommon read_packing_common(const config::Config& c) {
   out.box.hi = Vec3(box[3], box[4], box[5]);
   out.seed = static_cast<std::uint64_t>(c.integer("packing.seed"));
   out.sites_per_edge = static_cast<int>(c.integer("packing.sites_per_edge"));
+  // A calibration or pack case has no [output] table: it always reports.
+  out.progress = c.schema().find("output.progress") == nullptr || c.boolean("output.progress");
   return out;
 }
 
