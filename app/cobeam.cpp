@@ -129,7 +129,9 @@ int resume_command(RunArgs a) {
 
 int sweep_command(const RunArgs& a, const std::string& param, const std::string& values) {
   apply_common_options(a);
-  const cobeam::SweepSettings settings{a.case_file, param, cobeam::split_sweep_values(values), a.overrides, a.out};
+  const cobeam::config::Entry* key = cobeam::io::run_case_schema().find(param);
+  const cobeam::SweepSettings settings{a.case_file, param,     cobeam::split_sweep_values(values),
+                                       a.overrides, a.out, key != nullptr ? key->unit : ""};
   cobeam::SweepHooks hooks;
   hooks.validate = [&](const std::vector<std::string>& overrides) {
     (void)cobeam::io::read_run_case(a.case_file, overrides);

@@ -13,7 +13,10 @@ draws one figure:
 The matrix phase is summary.json damage.crack_analysis.options.matrix_phase, else 0.
 See docs/damage_crack_analysis.md.
 
-Usage: tools/plot_damage.py RUN_DIR [--out FILE.png] [--x step|temperature]
+With --x temperature, a run that cools is drawn against the cooling -ΔT, so that the loading
+runs left to right in every case. The title is the case's `title` (else the run folder's name).
+
+Usage: tools/plot_damage.py RUN_DIR [--out FILE.png|FILE.pdf|FILE.svg] [--x step|temperature]
 Default output RUN_DIR/damage.png. A missing series.csv exits with code 2.
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
@@ -27,6 +30,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from figure_style import FIELD_MAP, case_title, check_out, save  # noqa: E402
 
 COUNTS = ("removed_particles", "broken_bonds", "interface_springs_damaged", "interface_springs_broken")
 ENERGIES = ("elastic_energy_J", "kinetic_energy_J", "thermal_work_J", "damping_dissipation_J", "removal_energy_J",
@@ -60,17 +65,20 @@ def read_table(path):
 
 
 def read_summary(run_dir):
+    """(summary.json as a dict, its damage.crack_analysis); {} for what is missing."""
     path = os.path.join(run_dir, "summary.json")
     if not os.path.isfile(path):
-        return {}
+        return {}, {}
     try:
         with open(path) as f:
             summary = json.load(f)
     except (OSError, ValueError) as e:
         print(f"plot_damage.py: warning: cannot read '{path}' ({e}); drawing without it", file=sys.stderr)
-        return {}
-    crack = summary.get("damage", {}).get("crack_analysis", {}) if isinstance(summary, dict) else {}
-    return crack if isinstance(crack, dict) else {}
+        return {}, {}
+    if not isinstance(summary, dict):
+        return {}, {}
+    crack = summary.get("damage", {}).get("crack_analysis", {})
+    return summary, crack if isinstance(crack, dict) else {}
 
 
 def drawable(values):
@@ -95,9 +103,11 @@ def line_panel(ax, x, x_label, series, columns, empty_text, y_label, title):
 def main():
     parser = argparse.ArgumentParser(description="Damage counts, energies and removed particles of a cobeam run.")
     parser.add_argument("run_dir", metavar="RUN_DIR", help="a cobeam run folder (with series.csv)")
-    parser.add_argument("--out", help="output PNG (default RUN_DIR/damage.png)")
+    parser.add_argument("--out", help="PNG, PDF or SVG file (default RUN_DIR/damage.png)")
     parser.add_argument("--x", choices=sorted(X_COLUMNS), default="step", help="abscissa of (a) and (b)")
     args = parser.parse_args()
+    out = args.out or os.path.join(args.run_dir, "damage.png")
+    check_out("plot_damage.py", out)
 
     series_path = os.path.join(args.run_dir, "series.csv")
     if not os.path.isfile(series_path):
@@ -107,8 +117,10 @@ def main():
     if x_column not in series:
         fail(f"'{series_path}' has no column '{x_column}' for --x {args.x}")
     x = series[x_column]
+    if args.x == "temperature" and np.nanmax(x) <= 0 < -np.nanmin(x):  # a cooling run
+        x, x_label = -x, "cooling −ΔT (K)"
 
-    crack = read_summary(args.run_dir)
+    summary, crack = read_summary(args.run_dir)
     removals = None
     removals_path = os.path.join(args.run_dir, "damage", "removals.csv")
     if os.path.isfile(removals_path):
@@ -128,15 +140,14 @@ def main():
                [(c, c.replace("_", " ")) for c in COUNTS if c in series and drawable(series[c])],
                "no damage", "count", "(a) damage")
     line_panel(fig.add_subplot(1, panels, 2), x, x_label, series,
-               [(c, c[: -len("_J")].replace("_", " ")) for c in ENERGIES
-                if c in series and np.any(np.isfinite(series[c]))],
+               [(c, c[: -len("_J")].replace("_", " ")) for c in ENERGIES if c in series and drawable(series[c])],
                "no energy columns", "energy (J)", "(b) energies")
 
     if removals is not None:
         ax_polar = fig.add_subplot(1, panels, 3, projection="polar")
         r_mm = removals["radial_distance_m"] * 1e3
         points = ax_polar.scatter(removals["polar_angle_rad"], r_mm, c=removals["temperature_change_K"], s=6,
-                                  cmap="viridis")
+                                  cmap=FIELD_MAP)
         fig.colorbar(points, ax=ax_polar, pad=0.1, label="ΔT at removal (K)")
         radius = crack.get("interface_radius")
         if isinstance(radius, (int, float)) and radius > 0:
@@ -148,11 +159,9 @@ def main():
         ax_polar.set_rlim(0, 1.05 * r_top if r_top > 0 else 1.0)
         ax_polar.set_title(f"(c) removed matrix particles ({r_mm.size}), r in mm", fontsize=10)
 
-    fig.suptitle(os.path.basename(os.path.normpath(args.run_dir)))
+    fig.suptitle(case_title(summary, args.run_dir))
     fig.tight_layout()
-    out = args.out or os.path.join(args.run_dir, "damage.png")
-    fig.savefig(out, dpi=120)
-    print(out)
+    save(fig, out)
 
 
 if __name__ == "__main__":

@@ -3,7 +3,8 @@
 per axis (normalised by the bond CTE), free-face displacements and the reactions of the
 constrained faces, against time.
 
-Usage: tools/plot_series.py RUN_DIR [--out FILE.png]
+Usage: tools/plot_series.py RUN_DIR [--out FILE.png|FILE.pdf|FILE.svg]
+The title is the case's `title` key (else the run folder's name).
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
 import json
@@ -15,14 +16,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from figure_style import case_title, check_out, save  # noqa: E402
+
 FACES = ["x_min", "x_max", "y_min", "y_max", "z_min", "z_max"]
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
-    parser.add_argument("--out", help="PNG file (default RUN_DIR/series.png)")
+    parser.add_argument("--out", help="PNG, PDF or SVG file (default RUN_DIR/series.png)")
     args = parser.parse_args()
+    out = args.out or os.path.join(args.run_dir, "series.png")
+    check_out("plot_series.py", out)
     s = np.genfromtxt(os.path.join(args.run_dir, "series.csv"), delimiter=",", names=True)
     summary = json.load(open(os.path.join(args.run_dir, "summary.json")))
     case = summary["case"]
@@ -61,10 +66,8 @@ def main():
             for line in a.lines:
                 if line.get_linestyle() != "--":
                     line.set_marker("o")
-    fig.suptitle(f"{n} particles, {summary['counts']['bonds']} bonds; {solver}")
-    out = args.out or os.path.join(args.run_dir, "series.png")
-    fig.savefig(out, dpi=110)
-    print(out)
+    fig.suptitle(f"{case_title(summary, args.run_dir)}\n{n} particles, {summary['counts']['bonds']} bonds; {solver}")
+    save(fig, out)
 
 
 if __name__ == "__main__":

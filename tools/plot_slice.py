@@ -3,11 +3,13 @@
 
 Each particle of the slab is a filled circle at its in-plane coordinates (u, v) with its radius to
 scale, coloured by a Zhou stress field in MPa: the first invariant tr(sigma) (default; drawn as its
-positive part max(0, tr), as the paper does), the mean stress tr(sigma)/3 or von Mises. Removed
-particles (alive = 0) are black. --outline-phases outlines the particles of every phase but the
-default one (phase 0), which shows the inclusion's boundary.
+positive part max(0, tr), as the paper does), the mean stress tr(sigma)/3 or von Mises, on the
+perceptually uniform viridis scale. Removed particles (alive = 0) are light grey. --outline-phases
+outlines the particles of every phase but the default one (phase 0), which shows the inclusion's
+boundary. The title is the case's `title` (from RUN_DIR/summary.json, the slice being in
+RUN_DIR/slices/; else the run folder's name) over the slab's step, time and temperature change.
 
-Usage: tools/plot_slice.py FILE.csv [--out FILE.png] [--field first_invariant|mean|von_mises]
+Usage: tools/plot_slice.py FILE.csv [--out FILE.png|FILE.pdf|FILE.svg] [--field first_invariant|mean|von_mises]
                            [--positive-part | --no-positive-part] [--outline-phases] [--vmin MPA] [--vmax MPA]
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
@@ -22,6 +24,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+
+from figure_style import FIELD_MAP, case_title, check_out, read_summary, save  # noqa: E402
 
 FIELDS = {
     "first_invariant": ("stress_first_invariant_Pa", "tr(σ)"),
@@ -70,17 +75,15 @@ def read_slice(path, field_column):
     return lines[0][2:].strip(), data
 
 
-def wrap_at_commas(text, width=70):
-    """The header comment on lines of at most `width` characters, broken after its commas."""
-    lines = [""]
-    for part in text.split(", "):
-        candidate = f"{lines[-1]}, {part}" if lines[-1] else part
-        if len(candidate) > width and lines[-1]:
-            lines[-1] += ","
-            lines.append(part)
-        else:
-            lines[-1] = candidate
-    return "\n".join(lines)
+def slab_caption(comment):
+    """The slab's place and moment from the CSV's comment line, in words."""
+    found = re.search(r"slice normal (\w+) at (\S+) m, thickness (\S+) m, step (\d+), time (\S+) s, "
+                      r"temperature_change (\S+) K", comment)
+    if not found:
+        return comment
+    normal, at, thickness, step, time, dT = found.groups()
+    return (f"slab {normal} = {float(at) * 1e3:g} mm ({float(thickness) * 1e3:.3g} mm thick), step {step}, "
+            f"t = {float(time) * 1e3:.4g} ms, ΔT = {float(dT):+.4g} K")
 
 
 def circles(ax, u, v, r, **style):
@@ -95,7 +98,7 @@ def circles(ax, u, v, r, **style):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("slice_csv", help="slice CSV written by cobeam (first line a '# ' comment, then the header)")
-    parser.add_argument("--out", help="PNG file (default: the CSV's name with .png)")
+    parser.add_argument("--out", help="PNG, PDF or SVG file (default: the CSV's name with .png)")
     parser.add_argument("--field", choices=FIELDS, default="first_invariant", help="stress field (default %(default)s)")
     parser.add_argument("--positive-part", action=argparse.BooleanOptionalAction, default=None,
                         help="draw max(0, value) (default: on for first_invariant, as in the paper; off otherwise)")
@@ -103,6 +106,8 @@ def main():
     parser.add_argument("--vmin", type=float, help="colour scale minimum (MPa)")
     parser.add_argument("--vmax", type=float, help="colour scale maximum (MPa)")
     args = parser.parse_args()
+    out = args.out or os.path.splitext(args.slice_csv)[0] + ".png"
+    check_out("plot_slice.py", out)
 
     column, name = FIELDS[args.field]
     positive = args.field == "first_invariant" if args.positive_part is None else args.positive_part
@@ -114,15 +119,13 @@ def main():
     u, v, r = d["u_m"], d["v_m"], d["radius_m"]
 
     fig, ax = plt.subplots(figsize=(7, 6), constrained_layout=True)
-    # jet, as the paper's FE-style maps: its dark-blue low end stays distinct from the black of
-    # removed particles.
-    live = circles(ax, u[alive], v[alive], r[alive], cmap="jet", linewidths=0)
+    live = circles(ax, u[alive], v[alive], r[alive], cmap=FIELD_MAP, linewidths=0)
     live.set_array(value[alive])
     vmin = args.vmin if args.vmin is not None else (value[alive].min() if alive.any() else 0.0)
     vmax = args.vmax if args.vmax is not None else (value[alive].max() if alive.any() else 1.0)
     live.set_clim(vmin, vmax if vmax > vmin else vmin + 1e-12)
     if (~alive).any():
-        circles(ax, u[~alive], v[~alive], r[~alive], facecolors="k", linewidths=0)
+        circles(ax, u[~alive], v[~alive], r[~alive], facecolors="0.85", linewidths=0)
     if args.outline_phases:
         other = d["phase"] != 0
         if other.any():
@@ -138,11 +141,12 @@ def main():
     label = f"positive part of {name}" if positive else name
     fig.colorbar(live, ax=ax, label=f"{label} (MPa)")
     removed = int((~alive).sum())
-    title = wrap_at_commas(comment) + (f"\n{removed} removed particles (black)" if removed else "")
-    ax.set_title(title, fontsize=9)
-    out = args.out or os.path.splitext(args.slice_csv)[0] + ".png"
-    fig.savefig(out, dpi=130)
-    print(out)
+    if removed:
+        ax.legend(handles=[Patch(facecolor="0.85", label=f"removed ({removed})")], loc="upper left",
+                  bbox_to_anchor=(0.0, -0.08), frameon=False, fontsize=9)
+    run_dir = os.path.dirname(os.path.dirname(os.path.abspath(args.slice_csv)))
+    ax.set_title(f"{case_title(read_summary(run_dir), run_dir)}\n{slab_caption(comment)}", fontsize=10)
+    save(fig, out)
 
 
 if __name__ == "__main__":

@@ -8,7 +8,11 @@ and the isotropic Hashin-Shtrikman/Levin bounds as dashed lines, each drawn when
 When the contrast spans both sides of 1 the figure has two panels, c <= 1 and c >= 1, as in the paper.
 For a homogeneous sweep (no analytic columns): cte_x/y/z against the swept value.
 
-Usage: tools/plot_sweep.py DIR [--out FILE.png]   (default DIR/sweep.png)
+The legend sits beside the axes, so that it covers no data; the swept key labels the x axis with
+its unit (sweep.json's param_unit); the title is the case's `title` (from the first run's
+summary.json; else the folder of the case file).
+
+Usage: tools/plot_sweep.py DIR [--out FILE.png|FILE.pdf|FILE.svg]   (default DIR/sweep.png)
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
 import csv
@@ -22,6 +26,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+
+from figure_style import case_title, check_out, read_summary, save  # noqa: E402
 
 TEXT_COLUMNS = ("value", "run_dir")
 
@@ -122,11 +128,11 @@ def plot_composite(data):
         draw_composite(ax, c, data, alpha_m, keep)
         if len(panels) == 2:
             ax.set_title(f"({tag}) c {'≤' if keep is below else '≥'} 1")
-    axes[0][-1].legend(fontsize=8)
+    axes[0][-1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
     return fig
 
 
-def plot_homogeneous(data, param):
+def plot_homogeneous(data, param, unit):
     labels = data["value"]
     try:
         x = np.array([float(v) for v in labels])
@@ -150,44 +156,54 @@ def plot_homogeneous(data, param):
     if ratio:
         ax.plot(x[o], x[o], "k--", lw=0.8, label="bond CTE")
         axes[0][1].axhline(1.0, color="k", ls="--", lw=0.8, label="bond CTE")
-        axes[0][1].set(xlabel=param, ylabel="macroscopic CTE / bond CTE")
+        axes[0][1].set(xlabel=axis_label(param, unit), ylabel="macroscopic CTE / bond CTE")
     if numeric and np.all(x > 0) and x.max() / x.min() >= 10:
         for a in axes[0]:
             a.set_xscale("log")
         ax.set_yscale("log")
     if not numeric:
         ax.set_xticks(x, labels)
-    ax.set(xlabel=param or "value", ylabel="macroscopic CTE (1/K)")
+    ax.set(xlabel=axis_label(param, unit), ylabel="macroscopic CTE (1/K)")
     for a in axes[0]:
         a.grid(True, lw=0.3)
-        if a.lines:
-            a.legend()
+    if axes[0][-1].lines:
+        axes[0][-1].legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
     return fig
+
+
+def axis_label(param, unit):
+    """The swept key with its unit: "materials.silica.cte (1/K)"."""
+    name = param or "value"
+    return f"{name} ({unit})" if unit else name
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep_dir", help="the sweep's output folder (holds sweep.csv)")
-    parser.add_argument("--out", help="PNG file (default SWEEP_DIR/sweep.png)")
+    parser.add_argument("--out", help="PNG, PDF or SVG file (default SWEEP_DIR/sweep.png)")
     args = parser.parse_args()
+    out = args.out or os.path.join(args.sweep_dir, "sweep.png")
+    check_out("plot_sweep.py", out)
     path = os.path.join(args.sweep_dir, "sweep.csv")
     header, data = read_table(path)
-    param = ""
+    record = {}
     try:
         with open(os.path.join(args.sweep_dir, "sweep.json")) as f:
-            param = json.load(f).get("param", "")
+            record = json.load(f)
     except (OSError, ValueError):
-        pass  # the table alone is enough; the key only labels the axis
+        pass  # the table alone is enough; the record only labels the axes and the title
+    param, unit = record.get("param", ""), record.get("param_unit", "")
+    first_run = os.path.join(args.sweep_dir, data["run_dir"][0]) if data.get("run_dir") else args.sweep_dir
+    case_dir = os.path.dirname(os.path.abspath(record["case"])) if record.get("case") else args.sweep_dir
+    title = case_title(read_summary(first_run), case_dir)
     analytic = [h for h in header if h.startswith("analytic.") and has(data, h)]
     if analytic and has(data, "contrast"):
         fig = plot_composite(data)
     else:
-        fig = plot_homogeneous(data, param)
+        fig = plot_homogeneous(data, param, unit)
     n = len(data["value"])
-    fig.suptitle(f"cobeam sweep{' of ' + param if param else ''}: {n} run{'s' if n != 1 else ''}")
-    out = args.out or os.path.join(args.sweep_dir, "sweep.png")
-    fig.savefig(out, dpi=110)
-    print(out)
+    fig.suptitle(f"{title}\nsweep of {param or 'a key'}: {n} run{'s' if n != 1 else ''}")
+    save(fig, out)
 
 
 if __name__ == "__main__":

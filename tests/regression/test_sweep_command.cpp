@@ -197,7 +197,7 @@ TEST(SweepTable, ColumnsFixedByTheFirstRunAndEmptyCellsForAbsentKeys) {
   const QuietLog quiet;
   const fs::path out = fresh_dir("table");
   FakeRuns fake;
-  const json record = cobeam::run_sweep({"case.toml", "k", {"1", "2"}, {"a.b=1"}, out}, fake.hooks());
+  const json record = cobeam::run_sweep({"case.toml", "k", {"1", "2"}, {"a.b=1"}, out, "1/K"}, fake.hooks());
   const auto rows = read_csv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u);
   const auto& h = rows[0];
@@ -213,6 +213,7 @@ TEST(SweepTable, ColumnsFixedByTheFirstRunAndEmptyCellsForAbsentKeys) {
   EXPECT_EQ(rows[2][column(h, "steps")], "7");
   EXPECT_EQ(record["runs"][1]["results"]["cte_x_per_K"], 2.0);
   EXPECT_TRUE(record["runs"][1]["results"]["cte_z_per_K"].is_null());
+  EXPECT_EQ(record["param_unit"], "1/K");
 }
 
 TEST(SweepTable, AFailedRunStopsTheSweepAndKeepsTheFinishedRows) {
@@ -221,7 +222,7 @@ TEST(SweepTable, AFailedRunStopsTheSweepAndKeepsTheFinishedRows) {
   FakeRuns fake;
   fake.fail_at = 1;
   try {
-    cobeam::run_sweep({"case.toml", "k", {"1", "2", "3"}, {}, out}, fake.hooks());
+    cobeam::run_sweep({"case.toml", "k", {"1", "2", "3"}, {}, out, ""}, fake.hooks());
     FAIL() << "the second run failed; run_sweep must throw";
   } catch (const cobeam::UserError& e) {
     EXPECT_NE(std::string(e.what()).find("sweep run 2/3 (k = 2)"), std::string::npos) << e.what();
@@ -237,7 +238,7 @@ TEST(SweepTable, EveryBadValueIsReportedBeforeAnything) {
   const fs::path out = fresh_dir("validate");
   FakeRuns fake;
   try {
-    cobeam::run_sweep({"case.toml", "k", {"bad", "1", "bad"}, {}, out}, fake.hooks());
+    cobeam::run_sweep({"case.toml", "k", {"bad", "1", "bad"}, {}, out, ""}, fake.hooks());
     FAIL() << "two values are invalid";
   } catch (const cobeam::UserError& e) {
     const std::string m = e.what();

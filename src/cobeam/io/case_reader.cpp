@@ -19,8 +19,9 @@ namespace {
 using namespace cobeam::config;
 namespace fs = std::filesystem;
 
-// [bonding], [materials.NAME] and [phases].
+// title, [bonding], [materials.NAME] and [phases].
 void add_bonding_and_phase_keys(Schema& s) {
+  s.add(string("title", "One line that says what the case is: the title of its figures (tools/plot_*.py)").optional());
   // [bonding]
   s.add(real("bonding.gap_tolerance", "mean diameters",
              "A pair whose gap |x_i - x_j| - R_i - R_j is at most this (times the mean diameter) is bonded")

@@ -238,6 +238,7 @@ json run_sweep(const SweepSettings& s, const SweepHooks& hooks) {
   record["version"] = COBEAM_VERSION;
   record["case"] = s.case_file;
   record["param"] = s.param;
+  record["param_unit"] = s.param_unit;
   record["values"] = s.values;
   record["overrides"] = s.overrides;
   record["total"] = n;

@@ -20,6 +20,7 @@ struct SweepSettings {
   std::vector<std::string> values;     // TOML values as given on the command line
   std::vector<std::string> overrides;  // the user's --set, applied before param=value
   std::filesystem::path out_dir;       // holds sweep.csv, sweep.json and the run folders
+  std::string param_unit;              // the key's SI unit from the schema ("" for none): labels figures
 };
 
 struct SweepHooks {
