@@ -27,7 +27,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from figure_style import case_title, check_out, read_summary, save  # noqa: E402
+from figure_style import case_file_title, case_title, check_out, read_summary, save  # noqa: E402
 
 TEXT_COLUMNS = ("value", "run_dir")
 
@@ -195,7 +195,10 @@ def main():
     param, unit = record.get("param", ""), record.get("param_unit", "")
     first_run = os.path.join(args.sweep_dir, data["run_dir"][0]) if data.get("run_dir") else args.sweep_dir
     case_dir = os.path.dirname(os.path.abspath(record["case"])) if record.get("case") else args.sweep_dir
-    title = case_title(read_summary(first_run), case_dir)
+    summary = read_summary(first_run)
+    title = case_title(summary, case_dir)
+    if not summary and record.get("case"):
+        title = case_file_title(record["case"]) or title
     analytic = [h for h in header if h.startswith("analytic.") and has(data, h)]
     if analytic and has(data, "contrast"):
         fig = plot_composite(data)

@@ -1,10 +1,13 @@
 // tools/plot_slice.py on a slice CSV written here in the agreed format (measure/slice.cpp): it draws a
 // PNG for each field, and a malformed file gives a non-zero exit and a message naming file and line.
+// What the figure tools share (tools/figure_style.py): --out picks the format by its extension, and
+// the title is the case's title key.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <fmt/format.h>
@@ -50,6 +53,11 @@ fs::path write_slice(const std::string& name, const std::string& text) {
   fs::remove(file);
   std::ofstream(file) << text;
   return file;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 const std::string kPlot = std::string(COBEAM_PYTHON) + " " + COBEAM_SOURCE_DIR + "/tools/plot_slice.py ";
@@ -98,6 +106,42 @@ TEST(PlotSlice, MalformedFileNamesFileAndLine) {
   r = shell(kPlot + (bad.parent_path() / "missing.csv").string());
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("missing.csv"), std::string::npos) << r.output;
+}
+
+// The format follows --out's extension (PDF and SVG as vectors, their text kept as text), an
+// unknown one is refused before anything is drawn, and the title is the case's `title` from the
+// run folder's summary.json (the slice lying in RUN/slices/), else the run folder's name.
+TEST(Figures, OutFormatAndTitleFromTheCase) {
+  const fs::path run = fs::temp_directory_path() / "cobeam_figures" / "run_folder";
+  fs::remove_all(run.parent_path());
+  fs::create_directories(run / "slices");
+  const fs::path csv = run / "slices" / "slice_000001.csv";
+  std::ofstream(csv) << slice_text();
+
+  const fs::path svg = run / "untitled.svg";
+  auto r = shell(kPlot + csv.string() + " --out " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string text = slurp(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("run_folder"), std::string::npos) << "no summary.json: the run folder's name is the title";
+
+  std::ofstream(run / "summary.json") << R"({"case": {"title": "Fibre in a hot matrix"}})";
+  r = shell(kPlot + csv.string() + " --out " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  text = slurp(svg);
+  EXPECT_NE(text.find("Fibre in a hot matrix"), std::string::npos);
+  EXPECT_NE(text.find("step 100"), std::string::npos) << "the slab's step in the title";
+
+  const fs::path pdf = run / "slice.pdf";
+  r = shell(kPlot + csv.string() + " --out " + pdf.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(slurp(pdf).substr(0, 5), "%PDF-");
+
+  const fs::path jpg = run / "slice.jpg";
+  r = shell(kPlot + csv.string() + " --out " + jpg.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find(".png, .pdf, .svg"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(jpg));
 }
 
 }  // namespace
