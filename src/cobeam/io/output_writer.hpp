@@ -30,6 +30,7 @@ struct OutputSettings {
   std::int64_t vtu_every = 0;       // steps between VTU frames; 0: first and last only
   bool vtu_compress = true;         // zlib-compressed VTU arrays
   bool bonds = false;               // the bonds as line cells in the VTU frames
+  bool lammps_dump = false;         // the particles as LAMMPS-style dumps at every frame
   struct SliceRequest {
     bool enabled = false;
     int axis = 0;                     // plane normal

@@ -7,9 +7,11 @@ namespace cobeam {
 OutputWriterEntry series_output();
 OutputWriterEntry slice_output();
 OutputWriterEntry frame_output();
+OutputWriterEntry lammps_dump_output();
 
 const std::vector<OutputWriterEntry>& output_writers() {
-  static const std::vector<OutputWriterEntry> table = {series_output(), slice_output(), frame_output()};
+  static const std::vector<OutputWriterEntry> table = {series_output(), slice_output(), frame_output(),
+                                                               lammps_dump_output()};
   return table;
 }
 
