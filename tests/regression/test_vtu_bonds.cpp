@@ -52,9 +52,7 @@ TEST(VtuBonds, LineCellsAreTheBondsWithTheirState) {
       "--set dynamics.steps=600 --set temperature.ramp_per_step=0.1 --set output.bonds=true",
       COBEAM_BINARY, COBEAM_SOURCE_DIR, (dir / "run").string()));
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  std::ofstream(dir / "check.py") << kCheck;
-  const auto check =
-      cobeam::test::shell(fmt::format("{} {} {}", COBEAM_PYTHON, (dir / "check.py").string(), (dir / "run").string()));
+  const auto check = cobeam::test::python_check(dir, kCheck, dir / "run");
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 

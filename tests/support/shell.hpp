@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace cobeam::test {
@@ -28,6 +30,14 @@ inline int run(const std::string& command, std::string& output) {
   ShellResult r = shell(command);
   output = std::move(r.output);
   return r.exit_code;
+}
+
+/// Runs the Python `script` (written to dir/check.py) with the run folder as its argument: the
+/// end-to-end tests that read a run's files with numpy and meshio.
+inline ShellResult python_check(const std::filesystem::path& dir, const char* script,
+                                const std::filesystem::path& run_dir) {
+  std::ofstream(dir / "check.py") << script;
+  return shell(std::string(COBEAM_PYTHON) + " " + (dir / "check.py").string() + " " + run_dir.string());
 }
 
 }  // namespace cobeam::test
