@@ -1,0 +1,41 @@
+#pragma once
+// The model as a thermal network (docs/theory/heat_conduction.md): a heat capacity per particle and
+// a conductance per bond, through the section of its beam, its two halves in series, each with its
+// own particle's micro conductivity, and an interface conductance on the bonds that join two phases.
+// Built once from the model at bonding; fixed afterwards (the bonds' breaking is read at each use).
+#include <optional>
+#include <vector>
+
+#include "cobeam/model/model.hpp"
+
+namespace cobeam {
+
+/// Per material: what the network needs besides the model (indexed as Model::materials).
+struct ThermalMaterial {
+  double conductivity_micro = 0;  // lambda_mu, W/(m K)
+  double specific_heat = 0;       // c_p, J/(kg K)
+};
+
+struct ThermalNetworkOptions {
+  // h_K, W/(m^2 K), on the bonds between two phases; empty: perfect contact (no interface resistance).
+  std::optional<double> interface_conductance;
+  // The mechanical density scale s_rho the particle masses carry: divided out of the capacities.
+  double density_scale = 1;
+};
+
+struct ThermalNetwork {
+  std::vector<double> capacity;     // C_i = c_p m_i / s_rho, J/K, per particle
+  std::vector<double> conductance;  // G_b, W/K, per bond (its value when intact)
+};
+
+/// The network of `model`; throws UserError naming the material when a value is missing or not
+/// positive (a zero conductivity would leave a particle out of the heat flow unnoticed).
+ThermalNetwork build_thermal_network(const Model& model, const std::vector<ThermalMaterial>& materials,
+                                     const ThermalNetworkOptions& options = {});
+
+/// G of one bond (the series law): lengths l_i, l_j of its halves, section area, the halves'
+/// conductivities and, for an interface bond, h_K (0: none). W/K.
+double bond_conductance(double half_i, double half_j, double area, double lambda_i, double lambda_j,
+                        double interface_conductance);
+
+}  // namespace cobeam

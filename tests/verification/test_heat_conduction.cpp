@@ -1,0 +1,179 @@
+// The thermal network (docs/theory/heat_conduction.md) against closed forms: the series law of one
+// bond, the steady slab (a linear profile and Fourier's flux), the decay of a Fourier mode of a
+// chain under forward Euler (its exact discrete rate, and the stable step that bounds it), and the
+// conservation and thread-count independence of the bond heat flow on a disordered sample.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "cobeam/core/error.hpp"
+#include "cobeam/packing/bonding.hpp"
+#include "cobeam/thermal/conduction.hpp"
+#include "cobeam/thermal/thermal_network.hpp"
+#include "support/lattice_sample.hpp"
+#include "support/thread_count.hpp"
+#include "support/two_particles.hpp"
+
+namespace cobeam {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+const ThermalMaterial kAlumina{30.0, 880.0};  // lambda_mu W/(m K), c_p J/(kg K)
+
+// A simple-cubic lattice of nx x ny x nz touching spheres of radius r: its bonds are the axis
+// neighbours only, all of length 2r.
+Model cubic_lattice(int nx, int ny, int nz, double r, Material mat = test::test_material()) {
+  Packing p;
+  p.box.hi = Vec3(2 * r * nx, 2 * r * ny, 2 * r * nz);
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k) {
+        p.centre.emplace_back((2 * i + 1) * r, (2 * j + 1) * r, (2 * k + 1) * r);
+        p.radius.push_back(r);
+      }
+  ModelBuildOptions o;
+  o.gap_tolerance = 1e-6 * r;
+  return build_model(p, {mat}, std::vector<std::uint8_t>(p.size(), 0), o);
+}
+
+TEST(HeatConduction, BondConductanceIsTheSeriesLawOfItsHalves) {
+  // Two materials and an interface conductance: the halves (cut where the spheres touch) and the
+  // interface in series, each written out here.
+  Material a = test::test_material(), b = test::test_material();
+  a.name = "a", b.name = "b";
+  Packing p;
+  p.box.lo = Vec3::Constant(-1e-2), p.box.hi = Vec3::Constant(1e-2);
+  const double ri = 1e-3, rj = 1.5e-3;
+  p.centre = {Vec3::Zero(), Vec3(ri + rj, 0, 0)}, p.radius = {ri, rj};
+  ModelBuildOptions o;
+  o.gap_tolerance = 1e-9;
+  const Model m = build_model(p, {a, b}, {0, 1}, o);
+  ASSERT_EQ(m.bonds.size(), 1u);
+  const ThermalNetwork net = build_thermal_network(m, {{30.0, 880.0}, {200.0, 900.0}}, {5e6, 1.0});
+  const double L = ri + rj, area = kPi * std::pow(m.bonds.section_radius[0], 2);
+  const double expected = 1.0 / (ri / (30.0 * area) + rj / (200.0 * area) + 1.0 / (5e6 * area));
+  EXPECT_NEAR(net.conductance[0], expected, 1e-13 * expected);
+  EXPECT_DOUBLE_EQ(L, m.bonds.rest_length[0]);
+  // Capacities: c_p times the particle's mass (density scale 1).
+  EXPECT_DOUBLE_EQ(net.capacity[0], 880.0 * m.particles.mass[0]);
+  EXPECT_DOUBLE_EQ(net.capacity[1], 900.0 * m.particles.mass[1]);
+  // Without an interface conductance, and inside one material, G = lambda A / L0.
+  const Model same = build_model(p, {a}, {0, 0}, o);
+  const ThermalNetwork plain = build_thermal_network(same, {kAlumina});
+  const double area_same = kPi * std::pow(same.bonds.section_radius[0], 2);
+  EXPECT_NEAR(plain.conductance[0], 30.0 * area_same / L, 1e-13 * plain.conductance[0]);
+}
+
+TEST(HeatConduction, MissingOrZeroPropertiesAreRefusedByName) {
+  const Model m = test::two_particle_model();
+  try {
+    (void)build_thermal_network(m, {{0.0, 880.0}});
+    FAIL() << "a zero conductivity must be refused";
+  } catch (const UserError& e) {
+    EXPECT_NE(std::string(e.what()).find("'test'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)build_thermal_network(m, {{30.0, -1.0}}), UserError);
+  EXPECT_THROW((void)build_thermal_network(m, {kAlumina}, {0.0, 1.0}), UserError);
+}
+
+// Steady conduction through a slab: the end layers held at 0 and dT, forward Euler run until the
+// heat flow stops changing. The profile is linear in the layer index and every column carries
+// G dT / (n - 1): Fourier's law on the lattice, exact for the discrete network.
+TEST(HeatConduction, SteadySlabIsLinearAndCarriesFouriersFlux) {
+  const int n = 8;
+  const Model m = cubic_lattice(n, 3, 3, 1e-3);
+  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  const std::size_t count = m.particles.size();
+  std::vector<double> T(count, 0.0), q(count, 0.0);
+  const double dT = 50.0, dt = stable_thermal_step(m, net);
+  auto layer = [&](std::size_t p) { return static_cast<int>(std::lround((m.particles.position[p].x() - 1e-3) / 2e-3)); };
+  for (std::size_t p = 0; p < count; ++p)
+    if (layer(p) == n - 1) T[p] = dT;
+  for (int step = 0; step < 20000; ++step) {
+    bond_heat_flow(m, net, T, q);
+    for (std::size_t p = 0; p < count; ++p)
+      if (layer(p) != 0 && layer(p) != n - 1) T[p] += dt * q[p] / net.capacity[p];
+  }
+  const double G = net.conductance[0];
+  double into_cold = 0;
+  for (std::size_t p = 0; p < count; ++p) {
+    EXPECT_NEAR(T[p], dT * layer(p) / (n - 1), 1e-9 * dT) << "particle " << p;
+    if (layer(p) == 0) into_cold += q[p];
+  }
+  // 9 columns, each G dT / (n - 1) into the cold face.
+  EXPECT_NEAR(into_cold, 9 * G * dT / (n - 1), 1e-8 * 9 * G * dT / (n - 1));
+}
+
+// An insulated chain of n equal particles: cos(pi (k + 1/2) / n) is an eigenvector of its network
+// with eigenvalue mu = 2 (1 - cos(pi / n)) G / C, so forward Euler multiplies it by (1 - dt mu) each
+// step, exactly. The stable step is C / (2 G) (an interior particle's two bonds).
+TEST(HeatConduction, ChainModeDecaysAtTheExactDiscreteRate) {
+  const int n = 12;
+  const Model m = cubic_lattice(n, 1, 1, 1e-3);
+  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  ASSERT_EQ(m.bonds.size(), static_cast<std::size_t>(n - 1));
+  const double G = net.conductance[0], C = net.capacity[0];
+  const double dt = stable_thermal_step(m, net);
+  EXPECT_NEAR(dt, C / (2 * G), 1e-14 * dt);
+  std::vector<double> T(n), q(n);
+  for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] = std::cos(kPi * (k + 0.5) / n);
+  const double mu = 2 * (1 - std::cos(kPi / n)) * G / C, factor = 1 - dt * mu;
+  const int steps = 400;
+  for (int s = 0; s < steps; ++s) {
+    bond_heat_flow(m, net, T, q);
+    for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] += dt * q[static_cast<std::size_t>(k)] / C;
+  }
+  const double amplitude = std::pow(factor, steps);
+  for (int k = 0; k < n; ++k)
+    EXPECT_NEAR(T[static_cast<std::size_t>(k)], amplitude * std::cos(kPi * (k + 0.5) / n), 1e-12)
+        << "particle " << k;
+  // At the stable step the fastest mode (alternating signs, mu close to 4 G / C) does not grow.
+  for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] = std::cos(kPi * (k + 0.5) * (n - 1) / n);
+  for (int s = 0; s < steps; ++s) {
+    bond_heat_flow(m, net, T, q);
+    for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] += dt * q[static_cast<std::size_t>(k)] / C;
+  }
+  for (double t : T) EXPECT_LE(std::abs(t), 1.0);
+}
+
+// On a disordered sample the bond heat flows sum to zero (every watt leaving one particle enters
+// another), broken bonds and removed particles carry none, and the bits do not depend on the
+// thread count.
+TEST(HeatConduction, BondHeatFlowConservesAndIsThreadCountIndependent) {
+  Model m = test::jittered_cube(0.01, 8);
+  m.bonds.broken[3] = 1;
+  m.particles.alive[10] = 0;
+  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-40.0, 40.0);
+  std::vector<double> T(m.particles.size());
+  for (double& t : T) t = u(rng);
+  std::vector<double> one(T.size()), two(T.size());
+  {
+    test::ThreadCount threads(1);
+    bond_heat_flow(m, net, T, one);
+  }
+  {
+    test::ThreadCount threads(2);
+    bond_heat_flow(m, net, T, two);
+  }
+  EXPECT_TRUE(test::same_bits(one, two));
+  double sum = 0, scale = 0;
+  for (double q : one) sum += q, scale += std::abs(q);
+  EXPECT_LE(std::abs(sum), 1e-13 * scale);
+  EXPECT_EQ(one[10], 0.0);
+  // Bond 3 carries nothing: its ends see the same flow as with a zero conductance there.
+  ThermalNetwork cut = net;
+  cut.conductance[3] = 0;
+  m.bonds.broken[3] = 0;
+  std::vector<double> reference(T.size());
+  bond_heat_flow(m, cut, T, reference);
+  EXPECT_EQ(one[m.bonds.i[3]], reference[m.bonds.i[3]]);
+  EXPECT_EQ(one[m.bonds.j[3]], reference[m.bonds.j[3]]);
+}
+
+}  // namespace
+}  // namespace cobeam
