@@ -24,7 +24,7 @@ const OutputWriterEntry& entry(const std::string& name) {
 TEST(OutputWriters, TheTableNamesEachWriterOnce) {
   std::set<std::string> names;
   for (const OutputWriterEntry& e : output_writers()) EXPECT_TRUE(names.insert(e.name).second) << e.name;
-  EXPECT_EQ(names, (std::set<std::string>{"series", "frames", "slices"}));
+  EXPECT_EQ(names, (std::set<std::string>{"series", "frames", "slices", "lammps_dump"}));
 }
 
 TEST(OutputWriters, SlicesAreDueWithTheFramesAndTheSeriesWhereTheRunObserves) {
