@@ -76,7 +76,42 @@ void expect_same_run(const fs::path& full, const fs::path& resumed) {
 struct ResumeCase {
   std::string name, example;
   std::vector<int> stops;  // steps after which the run is stopped, in order
+  std::string case_text;   // instead of an example: this case, with kOwnCase's options
 };
+
+// Heat conduction (its field and time are the source's own checkpoint state): alumina on a small
+// jittered lattice (a low specific heat, so that the heat moves within the short run), quenched
+// by convection on x = 0, RDEF on.
+const char* kConduction = R"(title = "A quench by convection"
+[packing]
+source = "jittered"
+box = [0.0, 0.0, 0.0, 0.02, 0.02, 0.02]
+sites_per_edge = 10
+[materials.alumina]
+density = 3900.0
+youngs_modulus_micro = 3.2e12
+radius_ratio = 0.5
+cte = 7.5e-6
+conductivity_micro = 2000.0
+specific_heat = 2.0
+[phases]
+default = "alumina"
+[dynamics]
+steps = 1500
+[dynamics.damping]
+kind = "local"
+coefficient = 0.3
+[temperature]
+source = "conduction"
+[temperature.faces.x_min]
+type = "convection"
+h = 1e6
+ambient = -300.0
+[damage.removal]
+measure = "trace"
+limit = 100e6
+)";
+const std::string kOwnCase = " --set output.series_every=20 --set output.vtu_every=500 --quiet";
 
 void PrintTo(const ResumeCase& c, std::ostream* os) { *os << c.name; }
 
@@ -84,12 +119,20 @@ class Resume : public ::testing::TestWithParam<ResumeCase> {};
 
 TEST_P(Resume, StoppedAndResumedGivesTheSameBytesAsUninterrupted) {
   const ResumeCase& c = GetParam();
-  const std::string case_file = (kExamples / c.example / "case.toml").string();
+  std::string case_file = (kExamples / c.example / "case.toml").string();
+  std::string options = kSmall;
+  if (!c.case_text.empty()) {
+    const fs::path folder = fresh(c.name + "_case");
+    fs::create_directories(folder);
+    case_file = (folder / "case.toml").string();
+    std::ofstream(case_file) << c.case_text;
+    options = kOwnCase;
+  }
   const fs::path full = fresh(c.name + "_full"), parts = fresh(c.name + "_parts");
-  ShellResult r = run("run " + case_file + " --out " + full.string() + " --threads 2" + kSmall);
+  ShellResult r = run("run " + case_file + " --out " + full.string() + " --threads 2" + options);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run("run " + case_file + " --out " + parts.string() + " --threads 1 --stop-at-step " +
-          std::to_string(c.stops[0]) + kSmall);
+          std::to_string(c.stops[0]) + options);
   ASSERT_EQ(r.exit_code, 4) << r.output;
   EXPECT_NE(r.output.find("cobeam resume " + parts.string()), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(parts / "summary.json")) << "a stopped run has no results yet";
@@ -118,9 +161,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // The first step, a series step, a frame step with its slice, an unobserved step, the last
         // step but one.
-        ResumeCase{"springs", "06_cooling_debonding", {1, 20, 500, 733, 1499}},
+        ResumeCase{"springs", "06_cooling_debonding", {1, 20, 500, 733, 1499}, ""},
         // After the first removals (about step 1100 at this size), so the checkpoint carries them.
-        ResumeCase{"removals", "05_heating_cracks", {1201}}),
+        ResumeCase{"removals", "05_heating_cracks", {1201}, ""},
+        // A conducting field, stopped at a series step and at an unobserved one.
+        ResumeCase{"conduction", "", {400, 777}, kConduction}),
     [](const ::testing::TestParamInfo<ResumeCase>& p) { return p.param.name; });
 
 // Checkpoints every 7 steps and every 6 ms of wall clock (the step before each is a step(true)

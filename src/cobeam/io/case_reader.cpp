@@ -62,6 +62,14 @@ void add_bonding_and_phase_keys(Schema& s) {
       real("materials.*.cte", "1/K", "alpha_mu: thermal expansion coefficient of the beams (paper eq. 7)")
           .required()
           .range(-1e-3, 1e-3));
+  // Ranges from aerogels (0.01 W/(m K)) to diamond (2000) and beyond, and the specific heats of solids.
+  s.add(real("materials.*.conductivity_micro", "W/(m K)",
+             "lambda_mu: thermal conductivity of the bonds (heat conduction; docs/theory/heat_conduction.md)")
+            .optional()
+            .range(1e-4, 1e5));
+  s.add(real("materials.*.specific_heat", "J/(kg K)", "c_p: specific heat of the material (heat conduction)")
+            .optional()
+            .range(1.0, 1e5));
   s.add(string("phases.default",
                "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)")
             .required());
@@ -310,6 +318,8 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
   if (c.has(m + "poisson_ratio")) mat.poisson_ratio = c.real(m + "poisson_ratio");
   if (c.has(m + "youngs_modulus_micro")) mat.youngs_modulus_micro = c.real(m + "youngs_modulus_micro");
   if (c.has(m + "radius_ratio")) mat.radius_ratio = c.real(m + "radius_ratio");
+  if (c.has(m + "conductivity_micro")) mat.conductivity_micro = c.real(m + "conductivity_micro");
+  if (c.has(m + "specific_heat")) mat.specific_heat = c.real(m + "specific_heat");
   return mat;
 }
 

@@ -16,6 +16,9 @@ struct Material {
   // Macroscopic targets, when the case states them (calibration; analytic references).
   std::optional<double> youngs_modulus;  // E, Pa
   std::optional<double> poisson_ratio;   // nu
+  // Heat conduction (temperature.source = "conduction"; docs/theory/heat_conduction.md).
+  std::optional<double> conductivity_micro;  // lambda_mu, W/(m K), of the bonds
+  std::optional<double> specific_heat;       // c_p, J/(kg K)
 
   double shear_modulus_micro() const { return youngs_modulus_micro / (2.0 * (1.0 + poisson_ratio_micro)); }
 };

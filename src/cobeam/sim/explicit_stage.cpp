@@ -211,7 +211,7 @@ class ExplicitLoop {
 struct Integration {
   Integration(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs, SolveOutcome& o)
       : integrator(model, boundary.constraints, s.damping,
-                   make_temperature_source(s, o.explicit_run->dt, o.steps), o.explicit_run->dt) {
+                   make_temperature_source(s, o.explicit_run->dt, o.steps, model, boundary.layers), o.explicit_run->dt) {
     integrator.track_energy(outputs.energy_ledger);
     if (!outputs.damage) return;
     damage = std::make_unique<DamageProcess>(model, s.damage, s.stress_volume, integrator.ledger());

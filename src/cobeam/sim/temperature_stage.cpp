@@ -5,11 +5,24 @@
 
 namespace cobeam {
 
-std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s, double dt, std::int64_t steps) {
+namespace {
+
+std::shared_ptr<TemperatureSource> make_logged(const RunSettings& s, const TemperatureContext& context) {
   COBEAM_VERIFY(s.temperature != nullptr, "no temperature source in the settings");
-  std::shared_ptr<TemperatureSource> source = s.temperature(TemperatureContext{dt, steps});
+  std::shared_ptr<TemperatureSource> source = s.temperature(context);
   log::info("temperature source: {}", source->describe());
   return source;
+}
+
+}  // namespace
+
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s) { return make_logged(s, {}); }
+
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s, double dt, std::int64_t steps,
+                                                           const Model& model, const FaceLayers& layers) {
+  TemperatureContext context;
+  context.dt = dt, context.steps = steps, context.model = &model, context.layers = &layers;
+  return make_logged(s, context);
 }
 
 }  // namespace cobeam

@@ -5,13 +5,15 @@
 #include <memory>
 
 #include "cobeam/io/run_settings.hpp"
-#include "cobeam/thermal/temperature_source.hpp"
+#include "cobeam/thermal/temperature_sources.hpp"
 
 namespace cobeam {
 
-/// `dt` (s) and `steps`: the explicit run's time step and step count (0 for the static solver).
-/// Logs the source.
-std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings, double dt = 0,
-                                                           std::int64_t steps = 0);
+/// The static solver's source (a history of the time; no model needed). Logs it.
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings);
+/// An explicit run's: `dt` (s) and `steps` its time step and step count, the model and its face
+/// layers for a source that conducts. Logs it.
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings, double dt, std::int64_t steps,
+                                                           const Model& model, const FaceLayers& layers);
 
 }  // namespace cobeam

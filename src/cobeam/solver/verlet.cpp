@@ -159,6 +159,7 @@ void VerletIntegrator::save(ArchiveWriter& out) const {
   out.put(time_);
   out.put(ledger_);
   save_field(last_temperature_, out);
+  temperature_->save(out);
 }
 
 void VerletIntegrator::restore(ArchiveReader& in) {
@@ -168,6 +169,7 @@ void VerletIntegrator::restore(ArchiveReader& in) {
     in.fail("integrator time", "the checkpoint's time is not its step count times this run's time step");
   ledger_ = in.get<EnergyLedger>("energy ledger");
   restore_field(last_temperature_, in, model_.particles.size());
+  temperature_->restore(in);
   kicked_ahead_ = false;
 }
 

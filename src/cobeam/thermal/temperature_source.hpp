@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "cobeam/core/binary_archive.hpp"
 #include "cobeam/model/particles.hpp"
 
 namespace cobeam {
@@ -20,6 +21,9 @@ class TemperatureSource {
   virtual double settled_time() const = 0;
   /// One line for the log: what the source does.
   virtual std::string describe() const = 0;
+  /// A source with a state of its own (a field it integrates) keeps it in the run's checkpoint.
+  virtual void save(ArchiveWriter&) const {}
+  virtual void restore(ArchiveReader&) {}
 };
 
 }  // namespace cobeam

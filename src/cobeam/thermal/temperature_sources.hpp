@@ -7,6 +7,8 @@
 
 #include "cobeam/core/component_table.hpp"
 #include "cobeam/core/piecewise_linear.hpp"
+#include "cobeam/geometry/face_layers.hpp"
+#include "cobeam/model/model.hpp"
 #include "cobeam/thermal/temperature_source.hpp"
 
 namespace cobeam {
@@ -15,6 +17,10 @@ namespace cobeam {
 struct TemperatureContext {
   double dt = 0;           // s, explicit runs; 0 for the static solver
   std::int64_t steps = 0;  // explicit runs: the steps the run will make
+  // Explicit runs: the model and its face layers (a conducting source builds its network on them;
+  // both outlive the source).
+  const Model* model = nullptr;
+  const FaceLayers* layers = nullptr;
 };
 
 using TemperatureSourceMaker = std::function<std::shared_ptr<TemperatureSource>(const TemperatureContext&)>;

@@ -1,0 +1,187 @@
+// temperature.source = "conduction": the field evolves by heat conduction through the bonds
+// (docs/theory/heat_conduction.md), from a uniform initial temperature change, with a thermal
+// condition on each face of the box. Forward Euler, in as many equal sub-steps per call as its
+// stable step needs (one per mechanical step in practice: the thermal step is far longer).
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "cobeam/core/case_values.hpp"
+#include "cobeam/core/log.hpp"
+#include "cobeam/thermal/conduction.hpp"
+#include "cobeam/thermal/temperature_sources.hpp"
+#include "cobeam/thermal/thermal_face.hpp"
+#include "cobeam/thermal/thermal_network.hpp"
+
+namespace cobeam {
+namespace {
+
+using namespace config;
+
+struct ConductionSettings {
+  double initial = 0;                          // K
+  std::optional<double> interface_conductance;  // W/(m^2 K)
+  double density_scale = 1;                    // divided out of the capacities
+  std::array<ThermalFacePtr, 6> faces;
+};
+
+// The faces' particles and their shares of the face's area (by R^2).
+struct FaceShares {
+  std::array<std::vector<std::uint32_t>, 6> members;
+  std::array<std::vector<double>, 6> area;  // m^2 per member
+};
+
+FaceShares face_shares(const Model& model, const FaceLayers& layers) {
+  FaceShares shares;
+  const Vec3 size = model.box.size();
+  for (int f = 0; f < 6; ++f) {
+    const int axis = f / 2;
+    const double face_area = size[(axis + 1) % 3] * size[(axis + 2) % 3];
+    shares.members[f] = layers.members[f];
+    double sum = 0;
+    for (std::uint32_t p : layers.members[f]) sum += model.particles.radius[p] * model.particles.radius[p];
+    for (std::uint32_t p : layers.members[f])
+      shares.area[f].push_back(face_area * model.particles.radius[p] * model.particles.radius[p] / sum);
+  }
+  return shares;
+}
+
+std::vector<ThermalMaterial> thermal_materials(const std::vector<Material>& materials) {
+  std::vector<ThermalMaterial> out;
+  for (const Material& m : materials) {
+    if (!m.conductivity_micro || !m.specific_heat)
+      throw UserError(fmt::format("temperature.source = \"conduction\" needs materials.{}.conductivity_micro and "
+                                  "materials.{}.specific_heat",
+                                  m.name, m.name));
+    out.push_back({*m.conductivity_micro, *m.specific_heat});
+  }
+  return out;
+}
+
+class ConductionSource final : public TemperatureSource {
+ public:
+  ConductionSource(const Model& model, const FaceLayers& layers, const ConductionSettings& s)
+      : model_(model),
+        network_(build_thermal_network(model, thermal_materials(model.materials),
+                                       {s.interface_conductance, s.density_scale})),
+        faces_(s.faces),
+        shares_(face_shares(model, layers)),
+        temperature_(model.particles.size(), s.initial),
+        heat_(model.particles.size(), 0.0),
+        initial_(s.initial) {
+    step_ = stable_step();
+    hold(0.0);
+  }
+
+  void apply(double time, Particles& particles) override {
+    if (time > time_) {
+      const double span = time - time_;
+      const auto substeps = static_cast<std::int64_t>(std::ceil(span / step_));
+      for (std::int64_t k = 1; k <= substeps; ++k)
+        advance(span / static_cast<double>(substeps), k == substeps ? time : time_ + span * k / substeps);
+      time_ = time;
+    }
+    particles.temperature.set_per_particle(temperature_);
+  }
+  double settled_time() const override { return std::numeric_limits<double>::infinity(); }
+  std::string describe() const override {
+    std::string faces;
+    for (int f = 0; f < 6; ++f)
+      if (faces_[f]->describe() != "insulated") faces += fmt::format("; {} {}", face_names[f], faces_[f]->describe());
+    return fmt::format("heat conduction from dT = {:g} K, stable step {:.4g} s{}", initial_, step_,
+                       faces.empty() ? "; every face insulated" : faces);
+  }
+  void save(ArchiveWriter& out) const override {
+    out.put(time_);
+    out.put(temperature_);
+  }
+  void restore(ArchiveReader& in) override {
+    time_ = in.get<double>("conduction time");
+    temperature_ = in.get_vector<double>("conduction field", model_.particles.size());
+    if (temperature_.size() != model_.particles.size()) in.fail("conduction field", "not one value per particle");
+  }
+
+ private:
+  // min_i C_i / (sum of its bonds' G + h A on a convective face): forward Euler's stable step.
+  double stable_step() const {
+    std::vector<double> extra(model_.particles.size(), 0.0);
+    for (int f = 0; f < 6; ++f)
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k)
+        extra[shares_.members[f][k]] += faces_[f]->surface_conductance() * shares_.area[f][k];
+    double step = stable_thermal_step(model_, network_);
+    for (std::size_t p = 0; p < extra.size(); ++p) {
+      double sum = extra[p];
+      model_.incidence.for_each(p, [&](std::uint32_t b, bool) { sum += network_.conductance[b]; });
+      if (sum > 0) step = std::min(step, network_.capacity[p] / sum);
+    }
+    return step;
+  }
+
+  // One Euler step of length h, from the field at time_ (its heat flows) to the field at `to`.
+  void advance(double h, double to) {
+    bond_heat_flow(model_, network_, temperature_, heat_);
+    const double from = to - h;
+    for (int f = 0; f < 6; ++f)
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
+        const std::uint32_t p = shares_.members[f][k];
+        heat_[p] += faces_[f]->heat_in(from, temperature_[p], shares_.area[f][k]);
+      }
+    const Particles& particles = model_.particles;
+    for (std::size_t p = 0; p < temperature_.size(); ++p)
+      if (particles.alive[p]) temperature_[p] += h * heat_[p] / network_.capacity[p];
+    hold(to);
+  }
+
+  // The held faces' particles at their temperature at time t.
+  void hold(double t) {
+    for (int f = 0; f < 6; ++f)
+      if (const auto held = faces_[f]->held_temperature(t))
+        for (std::uint32_t p : shares_.members[f]) temperature_[p] = *held;
+  }
+
+  const Model& model_;
+  ThermalNetwork network_;
+  std::array<ThermalFacePtr, 6> faces_;
+  FaceShares shares_;
+  std::vector<double> temperature_, heat_;  // K per particle; W per particle (scratch)
+  double step_ = 0, time_ = 0;              // s
+  double initial_ = 0;                      // K
+};
+
+void declare_keys(Schema& s, const std::string& t) {
+  s.add(real(t + ".initial", "K", "Conduction: the uniform temperature change at t = 0, from the stress-free bonding state (a quench from an unstressed body: 0)").default_value(0.0).range(-1e4, 1e4));
+  s.add(real(t + ".interface_conductance", "W/(m^2 K)",
+             "Conduction: a Kapitza conductance on the bonds between two phases (absent: perfect contact)")
+            .optional()
+            .range_open_closed(0.0, 1e12));
+  for (auto face : face_names)
+    thermal_face_conditions().declare(s, t + ".faces." + std::string(face), "Thermal condition on the face's layer",
+                                      "insulated");
+}
+
+TemperatureSourceMaker read_keys(const Config& c, const std::string& t, Problems& problems) {
+  ConductionSettings s;
+  s.initial = c.real(t + ".initial");
+  if (c.has(t + ".interface_conductance")) s.interface_conductance = c.real(t + ".interface_conductance");
+  s.density_scale = c.real("dynamics.density_scale");
+  for (int f = 0; f < 6; ++f)
+    s.faces[f] = thermal_face_conditions().read(c, t + ".faces." + std::string(face_names[f]), problems);
+  if (c.string("solver") == "static")
+    problems.add(c.where(t + ".source"), t + ".source",
+                 "heat conduction needs solver = \"explicit\" (the field evolves with the explicit steps)");
+  return [s](const TemperatureContext& context) -> std::shared_ptr<TemperatureSource> {
+    COBEAM_VERIFY(context.model != nullptr && context.layers != nullptr, "conduction needs the model");
+    return std::make_shared<ConductionSource>(*context.model, *context.layers, s);
+  };
+}
+
+}  // namespace
+
+Component<TemperatureSourceMaker> conduction_component() {
+  return {"conduction", "the field conducted through the bonds from a uniform start, with a condition on each face",
+          declare_keys, read_keys};
+}
+
+}  // namespace cobeam
