@@ -2,7 +2,9 @@
 // 32 000 spheres, 182 520 bonds; fcc_problem.hpp), with 1 and 2 OpenMP threads, and the serial
 // reference loops of reference_kernel.hpp in the same binary, so the speed-up comes out of one
 // run: the table at the end divides each reference time by the production time. Also one whole
-// VerletIntegrator::step() (no damping, no constraints).
+// VerletIntegrator::step() (no damping, no constraints), and the same step with heat conduction
+// (temperature.source = "conduction", every face insulated: the conduction pass, its update and
+// the bond kernel reading a per-particle field), whose ratio to the plain step is the pass's cost.
 //
 // Counters: items = bonds (items_per_second = bonds/s; time_per_bond, in s in the JSON output),
 // bytes = the byte model below (bytes_per_second, in 2^30 B/s on the console).
@@ -45,6 +47,9 @@
 #include "cobeam/core/parallel.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/solver/verlet.hpp"
+#include "cobeam/thermal/conduction.hpp"
+#include "cobeam/thermal/conduction_source.hpp"
+#include "cobeam/thermal/thermal_network.hpp"
 #include "fcc_problem.hpp"
 #include "reference_kernel.hpp"
 
@@ -142,12 +147,81 @@ void BM_verlet_step(benchmark::State& state) {
       static_cast<double>(m.bonds.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// The conduction pass alone: every particle's heat from its bonds, at a non-uniform field.
+void BM_bond_heat_flow(benchmark::State& state) {
+  use_threads(static_cast<int>(state.range(0)));
+  const Model& m = *fixture;
+  ThermalNetwork network = build_thermal_network(m, std::vector<ThermalMaterial>(m.materials.size(), {30.0, 880.0}));
+  std::vector<double> temperature(m.particles.size()), heat(m.particles.size());
+  for (std::size_t k = 0; k < temperature.size(); ++k) temperature[k] = 1e-3 * static_cast<double>(k % 1000);
+  for (auto _ : state) {
+    bond_heat_flow(m, network, temperature, heat);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.bonds.size()));
+}
+
+// A fixed non-uniform field, set at every evaluation as the conduction source sets its own: the
+// step's cost of a per-particle temperature without the conduction pass.
+class FixedField final : public TemperatureSource {
+ public:
+  explicit FixedField(std::size_t n) : values_(n) {
+    for (std::size_t k = 0; k < n; ++k) values_[k] = 1e-3 * static_cast<double>(k % 1000);
+  }
+  void apply(double, Particles& particles) override { particles.temperature.assign_per_particle(values_); }
+  double settled_time() const override { return 0; }
+  std::string describe() const override { return "fixed field"; }
+
+ private:
+  std::vector<double> values_;
+};
+
+void BM_verlet_step_field(benchmark::State& state) {
+  use_threads(static_cast<int>(state.range(0)));
+  Model m = *fixture;
+  const std::array<FaceSettings, 6> free_faces{};
+  Constraints none(free_faces, FaceLayers{}, m.particles.size());
+  VerletIntegrator integrator(m, none, {DampingKind::none, 0.0}, std::make_shared<FixedField>(m.particles.size()),
+                              bench::fcc_dt);
+  integrator.initialise();
+  for (auto _ : state) {
+    integrator.step();
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.bonds.size()));
+}
+
+void BM_verlet_step_conduction(benchmark::State& state) {
+  use_threads(static_cast<int>(state.range(0)));
+  Model m = *fixture;
+  for (Material& material : m.materials) material.conductivity_micro = 30.0, material.specific_heat = 880.0;
+  const std::array<FaceSettings, 6> free_faces{};
+  const FaceLayers no_layers{};
+  Constraints none(free_faces, no_layers, m.particles.size());
+  VerletIntegrator integrator(m, none, {DampingKind::none, 0.0}, make_conduction_source(m, no_layers, {}),
+                              bench::fcc_dt);
+  integrator.initialise();
+  for (auto _ : state) {
+    integrator.step();
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.bonds.size()));
+}
+
 // Wall time: with OpenMP the main thread's CPU time says nothing about the team's.
 BENCHMARK(BM_bond_kernel_reference)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_bond_kernel)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_gather_reference)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_gather)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_verlet_step)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_bond_heat_flow)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_verlet_step_field)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_verlet_step_conduction)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// The console table, then reference time / production time for each pass and thread count
 /// (medians over repetitions when --benchmark_repetitions > 1).
@@ -181,6 +255,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (const auto step = median("BM_verlet_step/threads:" + std::to_string(t)))
         std::printf("%-16s %8d %14.2f %14s %22s   (%.3g bond-steps/s)\n", "verlet_step", t, *step / bonds * 1e9, "-",
                     "-", bonds / *step);
+    for (int t : {1, 2}) {
+      const auto step = median("BM_verlet_step/threads:" + std::to_string(t));
+      const auto heat = median("BM_verlet_step_conduction/threads:" + std::to_string(t));
+      const auto field = median("BM_verlet_step_field/threads:" + std::to_string(t));
+      if (step && heat && field)
+        std::printf("%-16s %8d %14.2f %14s %22s   (conduction step / step = %.3f; / step at a fixed field = %.3f)\n",
+                    "conduction_step", t, *heat / bonds * 1e9, "-", "-", *heat / *step, *heat / *field);
+    }
     std::fflush(stdout);
   }
 

@@ -85,7 +85,7 @@ TEST(HeatConduction, MissingOrZeroPropertiesAreRefusedByName) {
 TEST(HeatConduction, SteadySlabIsLinearAndCarriesFouriersFlux) {
   const int n = 8;
   const Model m = cubic_lattice(n, 3, 3, 1e-3);
-  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  ThermalNetwork net = build_thermal_network(m, {kAlumina});
   const std::size_t count = m.particles.size();
   std::vector<double> T(count, 0.0), q(count, 0.0);
   const double dT = 50.0, dt = stable_thermal_step(m, net);
@@ -113,7 +113,7 @@ TEST(HeatConduction, SteadySlabIsLinearAndCarriesFouriersFlux) {
 TEST(HeatConduction, ChainModeDecaysAtTheExactDiscreteRate) {
   const int n = 12;
   const Model m = cubic_lattice(n, 1, 1, 1e-3);
-  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  ThermalNetwork net = build_thermal_network(m, {kAlumina});
   ASSERT_EQ(m.bonds.size(), static_cast<std::size_t>(n - 1));
   const double G = net.conductance[0], C = net.capacity[0];
   const double dt = stable_thermal_step(m, net);
@@ -140,13 +140,15 @@ TEST(HeatConduction, ChainModeDecaysAtTheExactDiscreteRate) {
 }
 
 // On a disordered sample the bond heat flows sum to zero (every watt leaving one particle enters
-// another), broken bonds and removed particles carry none, and the bits do not depend on the
+// another), a broken bond carries none (a removed particle's bonds are all broken, so it exchanges
+// nothing), a bond broken between two calls stops at the second, and the bits do not depend on the
 // thread count.
 TEST(HeatConduction, BondHeatFlowConservesAndIsThreadCountIndependent) {
   Model m = test::jittered_cube(0.01, 8);
   m.bonds.broken[3] = 1;
+  m.incidence.for_each(10, [&](std::uint32_t k, bool) { m.bonds.broken[k] = 1; });  // particle 10 removed
   m.particles.alive[10] = 0;
-  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  ThermalNetwork net = build_thermal_network(m, {kAlumina});
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-40.0, 40.0);
   std::vector<double> T(m.particles.size());
@@ -165,14 +167,22 @@ TEST(HeatConduction, BondHeatFlowConservesAndIsThreadCountIndependent) {
   for (double q : one) sum += q, scale += std::abs(q);
   EXPECT_LE(std::abs(sum), 1e-13 * scale);
   EXPECT_EQ(one[10], 0.0);
-  // Bond 3 carries nothing: its ends see the same flow as with a zero conductance there.
-  ThermalNetwork cut = net;
-  cut.conductance[3] = 0;
-  m.bonds.broken[3] = 0;
-  std::vector<double> reference(T.size());
-  bond_heat_flow(m, cut, T, reference);
-  EXPECT_EQ(one[m.bonds.i[3]], reference[m.bonds.i[3]]);
-  EXPECT_EQ(one[m.bonds.j[3]], reference[m.bonds.j[3]]);
+  // Each particle's heat written out from the bonds, skipping the broken ones.
+  std::vector<double> expected(T.size(), 0.0);
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    if (m.bonds.broken[k]) continue;
+    const std::uint32_t i = m.bonds.i[k], j = m.bonds.j[k];
+    expected[i] += net.conductance[k] * (T[j] - T[i]);
+    expected[j] += net.conductance[k] * (T[i] - T[j]);
+  }
+  for (std::size_t p = 0; p < T.size(); ++p) EXPECT_NEAR(one[p], expected[p], 1e-12 * scale) << p;
+  // A bond broken after the network was built: the next call follows it.
+  const std::uint32_t k = 50, i = m.bonds.i[k], j = m.bonds.j[k];
+  ASSERT_FALSE(m.bonds.broken[k]);
+  m.bonds.broken[k] = 1;
+  bond_heat_flow(m, net, T, two);
+  EXPECT_NEAR(two[i], one[i] - net.conductance[k] * (T[j] - T[i]), 1e-12 * scale);
+  EXPECT_NEAR(two[j], one[j] - net.conductance[k] * (T[i] - T[j]), 1e-12 * scale);
 }
 
 }  // namespace

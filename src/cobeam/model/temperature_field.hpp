@@ -30,6 +30,14 @@ class TemperatureField {
     values_ = std::move(changes);
   }
 
+  /// One dT per particle, copied into the field's own storage (no allocation once it has the size):
+  /// for a source that sets the field at every step.
+  void assign_per_particle(const std::vector<double>& changes) {
+    COBEAM_VERIFY(!changes.empty(), "a per-particle temperature field needs one value per particle");
+    uniform_ = false;
+    values_.assign(changes.begin(), changes.end());
+  }
+
   bool uniform() const { return uniform_; }
   /// The single dT of a uniform field.
   double uniform_value() const {

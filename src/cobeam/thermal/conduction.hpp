@@ -8,15 +8,16 @@
 
 namespace cobeam {
 
-/// Heat into every particle from its bonds, W: Σ_b G_b (T_other − T_self) over the intact bonds
-/// whose ends are both present; 0 at a removed particle. `temperature` holds one value per
-/// particle (K). Each particle sums its bonds in the incidence order, so the result is the same
-/// bits for any thread count, and no two threads write one value.
-void bond_heat_flow(const Model& model, const ThermalNetwork& network, std::span<const double> temperature,
+/// Heat into every particle from its bonds, W: Σ_b G_b (T_other − T_self) over the bonds not
+/// broken (a removed particle's bonds are broken with it, so it exchanges nothing). `temperature`
+/// holds one value per particle (K). The network first follows the bonds broken since the last
+/// call. Each particle sums its entries in the incidence order, so the result is the same bits for
+/// any thread count, and no two threads write one value.
+void bond_heat_flow(const Model& model, ThermalNetwork& network, std::span<const double> temperature,
                     std::span<double> heat_in);
 
-/// min_i C_i / Σ_b G_b over the present particles with a conducting bond (s): forward Euler is
-/// stable at any step up to it (Gershgorin). Infinity when nothing conducts.
+/// min_i C_i / Σ_b G_b over the particles with an intact bond (s): forward Euler is stable at
+/// any step up to it (Gershgorin). Infinity when nothing conducts.
 double stable_thermal_step(const Model& model, const ThermalNetwork& network);
 
 }  // namespace cobeam

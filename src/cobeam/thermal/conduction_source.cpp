@@ -10,7 +10,9 @@
 
 #include "cobeam/core/case_values.hpp"
 #include "cobeam/core/log.hpp"
+#include "cobeam/core/parallel.hpp"
 #include "cobeam/thermal/conduction.hpp"
+#include "cobeam/thermal/conduction_source.hpp"
 #include "cobeam/thermal/temperature_sources.hpp"
 #include "cobeam/thermal/thermal_face.hpp"
 #include "cobeam/thermal/thermal_network.hpp"
@@ -19,13 +21,6 @@ namespace cobeam {
 namespace {
 
 using namespace config;
-
-struct ConductionSettings {
-  double initial = 0;                          // K
-  std::optional<double> interface_conductance;  // W/(m^2 K)
-  double density_scale = 1;                    // divided out of the capacities
-  std::array<ThermalFacePtr, 6> faces;
-};
 
 // The faces' particles and their shares of the face's area (by R^2).
 struct FaceShares {
@@ -60,13 +55,20 @@ std::vector<ThermalMaterial> thermal_materials(const std::vector<Material>& mate
   return out;
 }
 
+// Faces left empty are insulated.
+std::array<ThermalFacePtr, 6> with_insulated(std::array<ThermalFacePtr, 6> faces) {
+  for (ThermalFacePtr& f : faces)
+    if (!f) f = insulated_face();
+  return faces;
+}
+
 class ConductionSource final : public TemperatureSource {
  public:
   ConductionSource(const Model& model, const FaceLayers& layers, const ConductionSettings& s)
       : model_(model),
+        faces_(with_insulated(s.faces)),
         network_(build_thermal_network(model, thermal_materials(model.materials),
                                        {s.interface_conductance, s.density_scale})),
-        faces_(s.faces),
         shares_(face_shares(model, layers)),
         temperature_(model.particles.size(), s.initial),
         heat_(model.particles.size(), 0.0),
@@ -83,7 +85,7 @@ class ConductionSource final : public TemperatureSource {
         advance(span / static_cast<double>(substeps), k == substeps ? time : time_ + span * k / substeps);
       time_ = time;
     }
-    particles.temperature.set_per_particle(temperature_);
+    particles.temperature.assign_per_particle(temperature_);
   }
   double settled_time() const override { return std::numeric_limits<double>::infinity(); }
   std::string describe() const override {
@@ -129,7 +131,9 @@ class ConductionSource final : public TemperatureSource {
         heat_[p] += faces_[f]->heat_in(from, temperature_[p], shares_.area[f][k]);
       }
     const Particles& particles = model_.particles;
-    for (std::size_t p = 0; p < temperature_.size(); ++p)
+    const auto n = static_cast<std::ptrdiff_t>(temperature_.size());
+#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
+    for (std::ptrdiff_t p = 0; p < n; ++p)
       if (particles.alive[p]) temperature_[p] += h * heat_[p] / network_.capacity[p];
     hold(to);
   }
@@ -142,8 +146,8 @@ class ConductionSource final : public TemperatureSource {
   }
 
   const Model& model_;
-  ThermalNetwork network_;
   std::array<ThermalFacePtr, 6> faces_;
+  ThermalNetwork network_;
   FaceShares shares_;
   std::vector<double> temperature_, heat_;  // K per particle; W per particle (scratch)
   double step_ = 0, time_ = 0;              // s
@@ -173,11 +177,16 @@ TemperatureSourceMaker read_keys(const Config& c, const std::string& t, Problems
                  "heat conduction needs solver = \"explicit\" (the field evolves with the explicit steps)");
   return [s](const TemperatureContext& context) -> std::shared_ptr<TemperatureSource> {
     COBEAM_VERIFY(context.model != nullptr && context.layers != nullptr, "conduction needs the model");
-    return std::make_shared<ConductionSource>(*context.model, *context.layers, s);
+    return make_conduction_source(*context.model, *context.layers, s);
   };
 }
 
 }  // namespace
+
+std::shared_ptr<TemperatureSource> make_conduction_source(const Model& model, const FaceLayers& layers,
+                                                          const ConductionSettings& settings) {
+  return std::make_shared<ConductionSource>(model, layers, settings);
+}
 
 Component<TemperatureSourceMaker> conduction_component() {
   return {"conduction", "the field conducted through the bonds from a uniform start, with a condition on each face",

@@ -29,5 +29,7 @@ class ThermalFaceCondition {
 using ThermalFacePtr = std::shared_ptr<const ThermalFaceCondition>;
 
 const ComponentTable<ThermalFacePtr>& thermal_face_conditions();
+/// The default condition: no heat crosses the face.
+ThermalFacePtr insulated_face();
 
 }  // namespace cobeam

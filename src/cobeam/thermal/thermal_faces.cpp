@@ -119,6 +119,8 @@ Component<ThermalFacePtr> convection_component() {
 
 }  // namespace
 
+ThermalFacePtr insulated_face() { return std::make_shared<Insulated>(); }
+
 const ComponentTable<ThermalFacePtr>& thermal_face_conditions() {
   static const ComponentTable<ThermalFacePtr> table(
       "thermal face condition", "type",

@@ -46,7 +46,33 @@ ThermalNetwork build_thermal_network(const Model& model, const std::vector<Therm
                                           materials[p.phase[j]].conductivity_micro,
                                           interface ? options.interface_conductance.value_or(0.0) : 0.0);
   }
+  // The per-particle entries, in the incidence order.
+  net.entry_begin.assign(p.size() + 1, 0);
+  net.neighbour.resize(2 * b.size()), net.entry_conductance.resize(2 * b.size()), net.bond_entries.resize(2 * b.size());
+  std::uint32_t e = 0;
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    net.entry_begin[q] = e;
+    model.incidence.for_each(q, [&](std::uint32_t k, bool is_i_end) {
+      net.neighbour[e] = is_i_end ? b.j[k] : b.i[k];
+      net.entry_conductance[e] = net.conductance[k];
+      net.bond_entries[2 * k + (is_i_end ? 0 : 1)] = e;
+      ++e;
+    });
+  }
+  net.entry_begin[p.size()] = e;
+  net.cut.assign(b.size(), 0);
+  net.follow_breaks(b);
   return net;
+}
+
+void ThermalNetwork::follow_breaks(const Bonds& bonds) {
+  COBEAM_VERIFY(cut.size() == bonds.size(), "the network is not this model's");
+  for (std::size_t k = 0; k < bonds.size(); ++k)
+    if (bonds.broken[k] && !cut[k]) {
+      cut[k] = 1;
+      entry_conductance[bond_entries[2 * k]] = 0;
+      entry_conductance[bond_entries[2 * k + 1]] = 0;
+    }
 }
 
 }  // namespace cobeam

@@ -26,6 +26,17 @@ struct ThermalNetworkOptions {
 struct ThermalNetwork {
   std::vector<double> capacity;     // C_i = c_p m_i / s_rho, J/K, per particle
   std::vector<double> conductance;  // G_b, W/K, per bond (its value when intact)
+  // The same conductances per particle, for the heat pass: particle p's entries are
+  // [entry_begin[p], entry_begin[p + 1]), in the incidence order (j ends, then i ends), each with
+  // the particle at the bond's other end and the bond's G, or 0 once the bond is broken.
+  std::vector<std::uint32_t> entry_begin, neighbour;
+  std::vector<double> entry_conductance;
+  std::vector<std::uint32_t> bond_entries;  // bond k's two entries: 2k (at its i end), 2k + 1 (at j)
+  std::vector<std::uint8_t> cut;            // the bonds whose entries are zeroed
+
+  /// Zeroes the entries of the bonds broken since the last call: a sequential pass over the
+  /// bonds' flags (a removed particle's bonds are broken with it).
+  void follow_breaks(const Bonds& bonds);
 };
 
 /// The network of `model`; throws UserError naming the material when a value is missing or not
