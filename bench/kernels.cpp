@@ -176,13 +176,11 @@ class FixedField final : public TemperatureSource {
   std::vector<double> values_;
 };
 
-void BM_verlet_step_field(benchmark::State& state) {
-  use_threads(static_cast<int>(state.range(0)));
-  Model m = *fixture;
+// Steps of the fixture's copy `m` with this temperature source: free faces, no damping.
+void time_steps(benchmark::State& state, Model& m, std::shared_ptr<TemperatureSource> temperature) {
   const std::array<FaceSettings, 6> free_faces{};
   Constraints none(free_faces, FaceLayers{}, m.particles.size());
-  VerletIntegrator integrator(m, none, {DampingKind::none, 0.0}, std::make_shared<FixedField>(m.particles.size()),
-                              bench::fcc_dt);
+  VerletIntegrator integrator(m, none, {DampingKind::none, 0.0}, std::move(temperature), bench::fcc_dt);
   integrator.initialise();
   for (auto _ : state) {
     integrator.step();
@@ -191,21 +189,18 @@ void BM_verlet_step_field(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.bonds.size()));
 }
 
+void BM_verlet_step_field(benchmark::State& state) {
+  use_threads(static_cast<int>(state.range(0)));
+  Model m = *fixture;
+  time_steps(state, m, std::make_shared<FixedField>(m.particles.size()));
+}
+
 void BM_verlet_step_conduction(benchmark::State& state) {
   use_threads(static_cast<int>(state.range(0)));
   Model m = *fixture;
   for (Material& material : m.materials) material.conductivity_micro = 30.0, material.specific_heat = 880.0;
-  const std::array<FaceSettings, 6> free_faces{};
   const FaceLayers no_layers{};
-  Constraints none(free_faces, no_layers, m.particles.size());
-  VerletIntegrator integrator(m, none, {DampingKind::none, 0.0}, make_conduction_source(m, no_layers, {}),
-                              bench::fcc_dt);
-  integrator.initialise();
-  for (auto _ : state) {
-    integrator.step();
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(m.bonds.size()));
+  time_steps(state, m, make_conduction_source(m, no_layers, {}));
 }
 
 // Wall time: with OpenMP the main thread's CPU time says nothing about the team's.
