@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/quench_case.hpp"
 #include "support/shell.hpp"
 #include "support/volatile_keys.hpp"
 
@@ -79,38 +80,9 @@ struct ResumeCase {
   std::string case_text;   // instead of an example: this case, with kOwnCase's options
 };
 
-// Heat conduction (its field and time are the source's own checkpoint state): alumina on a small
-// jittered lattice (a low specific heat, so that the heat moves within the short run), quenched
-// by convection on x = 0, RDEF on.
-const char* kConduction = R"(title = "A quench by convection"
-[packing]
-source = "jittered"
-box = [0.0, 0.0, 0.0, 0.02, 0.02, 0.02]
-sites_per_edge = 10
-[materials.alumina]
-density = 3900.0
-youngs_modulus_micro = 3.2e12
-radius_ratio = 0.5
-cte = 7.5e-6
-conductivity_micro = 2000.0
-specific_heat = 2.0
-[phases]
-default = "alumina"
-[dynamics]
-steps = 1500
-[dynamics.damping]
-kind = "local"
-coefficient = 0.3
-[temperature]
-source = "conduction"
-[temperature.faces.x_min]
-type = "convection"
-h = 1e6
-ambient = -300.0
-[damage.removal]
-measure = "trace"
-limit = 100e6
-)";
+// Heat conduction (its field and time are the source's own checkpoint state): a quench by
+// convection with RDEF on (tests/support/quench_case.hpp).
+const std::string kConduction = cobeam::test::quench_case() + cobeam::test::quench_removals();
 const std::string kOwnCase = " --set output.series_every=20 --set output.vtu_every=500 --quiet";
 
 void PrintTo(const ResumeCase& c, std::ostream* os) { *os << c.name; }

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/quench_case.hpp"
 #include "support/shell.hpp"
 
 namespace {
@@ -92,6 +93,79 @@ TEST(ConductionRun, HeldEndOfABarFollowsTheExactChainSolution) {
   }
   EXPECT_EQ(particles, 160);
   EXPECT_GT(deepest, 1.0) << "layer 6 has warmed: the comparison is not of zeros";
+}
+
+}  // namespace
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The quench of tests/support/quench_case.hpp, heated by a flux on y_max and held at +20 K on
+// z_min, with or without RDEF removals.
+std::string heat_case(bool removals) {
+  std::string text = cobeam::test::quench_case() + R"([temperature.faces.y_max]
+type = "flux"
+flux = 2e7
+[temperature.faces.z_min]
+type = "temperature"
+temperature = 20.0
+[output]
+series_every = 50
+)";
+  if (removals) text += cobeam::test::quench_removals();
+  return text;
+}
+
+// Prints, per row of series.csv, the time, the flux face's heat, the others' heat, stored,
+// removed and the balance error.
+constexpr const char* kSeries = R"(
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/series.csv")))
+faces = ["x_min", "x_max", "y_min", "y_max", "z_min", "z_max"]
+for r in rows:
+    print(r["time_s"], r["heat_y_max_J"], r["heat_x_min_J"], r["heat_z_min_J"],
+          sum(abs(float(r[f"heat_{f}_J"])) for f in faces), r["stored_heat_J"], r["removed_heat_J"],
+          r["heat_balance_error_J"], r.get("removed_particles", 0))
+)";
+
+// The books close at every row: the heat through the faces equals the stored heat plus what left
+// with removed particles, to round-off (the bonds only exchange heat). The flux face takes in
+// exactly q A t (its area shared among its particles, none removed without damage), the
+// convective face gives heat to the cold fluid, the held face takes heat in to stay at +20 K.
+TEST(ConductionRun, HeatBooksCloseAndTheFluxFaceTakesInQAT) {
+  for (const bool removals : {false, true}) {
+    const fs::path dir = fs::temp_directory_path() / fmt::format("cobeam_heat_books_{}", removals);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "case.toml") << heat_case(removals);
+    const auto run = cobeam::test::shell(
+        fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "case.toml").string(), (dir / "run").string()));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const auto read = cobeam::test::python_check(dir, kSeries, dir / "run");
+    ASSERT_EQ(read.exit_code, 0) << read.output;
+    std::istringstream lines(read.output);
+    double t, flux_face, convective, held, total, stored, removed, error, removed_particles;
+    int rows = 0;
+    while (lines >> t >> flux_face >> convective >> held >> total >> stored >> removed >> error >> removed_particles) {
+      ++rows;
+      // 1e-12 of the heat moved: the books are sums of the same products, in another order.
+      EXPECT_LE(std::abs(error), 1e-12 * total + 1e-300) << "t = " << t << (removals ? " (removals)" : "");
+      if (!removals) {
+        // 1e-9: series.csv prints 10 significant digits (of the heat and of the time).
+        EXPECT_NEAR(flux_face, 2e7 * 0.02 * 0.02 * t, 1e-9 * 2e7 * 0.02 * 0.02 * t + 1e-300) << t;
+      }
+      if (t > 0) {
+        EXPECT_LT(convective, 0.0) << t;
+        EXPECT_GT(held, 0.0) << t;
+      }
+    }
+    EXPECT_EQ(rows, 31);
+    if (removals) {
+      EXPECT_GT(removed_particles, 0) << "the quench must remove particles";
+      EXPECT_NE(removed, 0.0) << "removed particles take heat with them";
+    }
+  }
 }
 
 }  // namespace

@@ -446,6 +446,7 @@ RunSettings translate(const Config& c) {
 
   // Temperature.
   s.temperature = temperature_sources().read(c, "temperature", problems);
+  s.heat_conduction = c.string("temperature.source") == "conduction";
 
   // Boundary.
   if (!c.is_auto("boundary.layer_thickness")) s.layer_thickness = c.real("boundary.layer_thickness");

@@ -18,6 +18,7 @@
 #include "cobeam/model/model.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/energy_ledger.hpp"
+#include "cobeam/thermal/heat_ledger.hpp"
 
 namespace cobeam {
 
@@ -58,6 +59,7 @@ struct Observation {
   const EnergyLedger* ledger = nullptr;  // with the energy columns
   double initial_energy = 0;             // J, for the balance column
   std::optional<DamageCounts> damage;    // with the damage columns
+  const HeatLedger* heat = nullptr;      // with the heat columns
 };
 
 /// The state a writer is shown. The particles hold the bond loads of this state, the reactions
@@ -105,6 +107,7 @@ struct OutputContext {
   std::filesystem::path out;  // the run folder
   bool energy_ledger = false;  // explicit runs that keep the ledger (always with damage)
   bool damage = false;         // explicit runs with a damage criterion
+  bool heat = false;           // explicit runs that conduct heat (the heat ledger)
   bool resuming = false;       // from a checkpoint: restore() opens the files, nothing is cleared
 };
 

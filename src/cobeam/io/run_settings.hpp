@@ -62,6 +62,7 @@ struct RunSettings {
   // Makes the run's temperature source (thermal/temperature_sources.hpp) once the explicit
   // solver knows its time step; the default: dT = 0 throughout.
   TemperatureSourceMaker temperature = uniform_temperature_maker(PiecewiseLinear::constant(0.0));
+  bool heat_conduction = false;  // the source conducts: series.csv has the heat's books
 
   DamageSettings damage;
 

@@ -13,7 +13,7 @@ namespace {
 
 using namespace config;
 
-std::vector<std::string> series_header(bool energy_ledger, bool damage) {
+std::vector<std::string> series_header(bool energy_ledger, bool damage, bool heat) {
   std::vector<std::string> h{"step", "time_s", "temperature_change_K"};
   for (auto f : face_names) h.push_back(fmt::format("displacement_{}_m", f));
   for (auto f : face_names) h.push_back(fmt::format("reaction_{}_N", f));
@@ -25,18 +25,22 @@ std::vector<std::string> series_header(bool energy_ledger, bool damage) {
   if (damage)
     h.insert(h.end(), {"removed_particles", "orphan_particles", "removed_mass_fraction", "broken_bonds",
                        "interface_springs_damaged", "interface_springs_broken"});
+  if (heat) {
+    for (auto f : face_names) h.push_back(fmt::format("heat_{}_J", f));
+    h.insert(h.end(), {"stored_heat_J", "removed_heat_J", "heat_balance_error_J"});
+  }
   return h;
 }
 
 class SeriesWriter final : public OutputWriter {
  public:
   SeriesWriter(const OutputContext& c, const OutputSettings& s)
-      : path_(c.out / "series.csv"), settings_(s), energy_ledger_(c.energy_ledger), damage_(c.damage) {
-    if (!c.resuming) csv_.emplace(path_.string(), series_header(energy_ledger_, damage_));
+      : path_(c.out / "series.csv"), settings_(s), energy_ledger_(c.energy_ledger), damage_(c.damage), heat_(c.heat) {
+    if (!c.resuming) csv_.emplace(path_.string(), series_header(energy_ledger_, damage_, heat_));
   }
   void save(ArchiveWriter& out) const override { out.put<std::uint64_t>(csv_->bytes()); }
   void restore(ArchiveReader& in) override {
-    csv_.emplace(path_.string(), series_header(energy_ledger_, damage_), in.get<std::uint64_t>("series.csv size"));
+    csv_.emplace(path_.string(), series_header(energy_ledger_, damage_, heat_), in.get<std::uint64_t>("series.csv size"));
   }
 
   bool due(std::int64_t step, std::int64_t last) const override { return observation_due(settings_, step, last); }
@@ -63,6 +67,11 @@ class SeriesWriter final : public OutputWriter {
                              c.removed_mass_fraction, static_cast<double>(c.broken_bonds),
                              static_cast<double>(c.springs_damaged), static_cast<double>(c.springs_broken)});
     }
+    if (heat_) {
+      COBEAM_VERIFY(o.heat != nullptr, "a conducting run without its heat ledger");
+      row.insert(row.end(), o.heat->face_heat.begin(), o.heat->face_heat.end());
+      row.insert(row.end(), {o.heat->stored, o.heat->removed, o.heat->balance_error()});
+    }
     csv_->row(row);
   }
 
@@ -70,7 +79,7 @@ class SeriesWriter final : public OutputWriter {
   std::filesystem::path path_;
   std::optional<io::CsvWriter> csv_;
   OutputSettings settings_;
-  bool energy_ledger_, damage_;
+  bool energy_ledger_, damage_, heat_;
 };
 
 void declare_series_keys(Schema& s) {

@@ -190,6 +190,7 @@ class ExplicitLoop {
     observation.kinetic = o.kinetic, observation.elastic = o.elastic;
     if (outputs_.energy_ledger) observation.ledger = &integrator_.ledger(), observation.initial_energy = initial_energy_;
     if (damage_) observation.damage = damage_->counts();
+    observation.heat = integrator_.temperature_source().heat_ledger();
     observation.faces = o.faces = measure_faces(model_.particles, boundary_.layers);
     o.cte = macro_cte(o.faces, o.temperature_change);
     if (damage_) log_damage_change(s_.damage, *observation.damage, logged_, step, o.temperature_change);

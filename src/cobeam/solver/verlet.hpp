@@ -86,6 +86,11 @@ class VerletIntegrator {
   Constraints& constraints_;
   Damping damping_;
   std::shared_ptr<TemperatureSource> temperature_;
+
+ public:
+  const TemperatureSource& temperature_source() const { return *temperature_; }
+
+ private:
   double dt_;
   double time_ = 0;
   std::int64_t steps_ = 0;

@@ -72,9 +72,11 @@ class ConductionSource final : public TemperatureSource {
         shares_(face_shares(model, layers)),
         temperature_(model.particles.size(), s.initial),
         heat_(model.particles.size(), 0.0),
+        counted_(model.particles.alive),
         initial_(s.initial) {
     step_ = stable_step();
     hold(0.0);
+    ledger_.stored = stored_heat();
   }
 
   void apply(double time, Particles& particles) override {
@@ -98,12 +100,18 @@ class ConductionSource final : public TemperatureSource {
   void save(ArchiveWriter& out) const override {
     out.put(time_);
     out.put(temperature_);
+    out.put(counted_);
+    out.put(ledger_);
   }
   void restore(ArchiveReader& in) override {
     time_ = in.get<double>("conduction time");
     temperature_ = in.get_vector<double>("conduction field", model_.particles.size());
-    if (temperature_.size() != model_.particles.size()) in.fail("conduction field", "not one value per particle");
+    counted_ = in.get_vector<std::uint8_t>("conduction particles", model_.particles.size());
+    if (temperature_.size() != model_.particles.size() || counted_.size() != model_.particles.size())
+      in.fail("conduction field", "not one value per particle");
+    ledger_ = in.get<HeatLedger>("heat ledger");
   }
+  const HeatLedger* heat_ledger() const override { return &ledger_; }
 
  private:
   // min_i C_i / (sum of its bonds' G + h A on a convective face): forward Euler's stable step.
@@ -123,26 +131,53 @@ class ConductionSource final : public TemperatureSource {
 
   // One Euler step of length h, from the field at time_ (its heat flows) to the field at `to`.
   void advance(double h, double to) {
+    count_removals();
     bond_heat_flow(model_, network_, temperature_, heat_);
     const double from = to - h;
+    const Particles& particles = model_.particles;
     for (int f = 0; f < 6; ++f)
       for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
         const std::uint32_t p = shares_.members[f][k];
-        heat_[p] += faces_[f]->heat_in(from, temperature_[p], shares_.area[f][k]);
+        if (!particles.alive[p]) continue;
+        const double q = faces_[f]->heat_in(from, temperature_[p], shares_.area[f][k]);
+        heat_[p] += q;
+        ledger_.face_heat[f] += h * q;
       }
-    const Particles& particles = model_.particles;
     const auto n = static_cast<std::ptrdiff_t>(temperature_.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::ptrdiff_t p = 0; p < n; ++p)
       if (particles.alive[p]) temperature_[p] += h * heat_[p] / network_.capacity[p];
     hold(to);
+    ledger_.stored = stored_heat();
   }
 
-  // The held faces' particles at their temperature at time t.
+  // The held faces' present particles at their temperature at time t; the heat that takes is
+  // the face's.
   void hold(double t) {
     for (int f = 0; f < 6; ++f)
       if (const auto held = faces_[f]->held_temperature(t))
-        for (std::uint32_t p : shares_.members[f]) temperature_[p] = *held;
+        for (std::uint32_t p : shares_.members[f]) {
+          if (!model_.particles.alive[p]) continue;
+          ledger_.face_heat[f] += network_.capacity[p] * (*held - temperature_[p]);
+          temperature_[p] = *held;
+        }
+  }
+
+  // A particle removed since the last step takes its stored heat with it.
+  void count_removals() {
+    for (std::size_t p = 0; p < counted_.size(); ++p)
+      if (counted_[p] && !model_.particles.alive[p]) {
+        counted_[p] = 0;
+        ledger_.removed += network_.capacity[p] * (temperature_[p] - initial_);
+      }
+  }
+
+  double stored_heat() const {
+    return deterministic_sum(static_cast<std::ptrdiff_t>(temperature_.size()), [&](std::ptrdiff_t p) {
+      return counted_[static_cast<std::size_t>(p)] ? network_.capacity[static_cast<std::size_t>(p)] *
+                                                         (temperature_[static_cast<std::size_t>(p)] - initial_)
+                                                   : 0.0;
+    });
   }
 
   const Model& model_;
@@ -150,8 +185,10 @@ class ConductionSource final : public TemperatureSource {
   ThermalNetwork network_;
   FaceShares shares_;
   std::vector<double> temperature_, heat_;  // K per particle; W per particle (scratch)
+  std::vector<std::uint8_t> counted_;       // the particles whose heat the ledger still stores
   double step_ = 0, time_ = 0;              // s
   double initial_ = 0;                      // K
+  HeatLedger ledger_;
 };
 
 void declare_keys(Schema& s, const std::string& t) {

@@ -7,6 +7,7 @@
 
 #include "cobeam/core/binary_archive.hpp"
 #include "cobeam/model/particles.hpp"
+#include "cobeam/thermal/heat_ledger.hpp"
 
 namespace cobeam {
 
@@ -24,6 +25,8 @@ class TemperatureSource {
   /// A source with a state of its own (a field it integrates) keeps it in the run's checkpoint.
   virtual void save(ArchiveWriter&) const {}
   virtual void restore(ArchiveReader&) {}
+  /// The heat's books, for a source that conducts (null otherwise).
+  virtual const HeatLedger* heat_ledger() const { return nullptr; }
 };
 
 }  // namespace cobeam
