@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <array>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -166,6 +167,187 @@ TEST(ConductionRun, HeatBooksCloseAndTheFluxFaceTakesInQAT) {
       EXPECT_NE(removed, 0.0) << "removed particles take heat with them";
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A cube of side 0.04 m, n^3 simple-cubic spheres (d = 2R = 0.04 / n), cooled for 2.4 ms by
+// convection on all six faces at Biot number 1 (h = lambda_eff / L, L = 0.02 m the half-side; the
+// lattice's lambda_eff = G / d = lambda_mu pi r_mu^2 / 4 and its diffusivity do not depend on n).
+constexpr double kCubeSide = 0.04, kCubeLambda = 2690.0, kCubeHeat = 10.0, kCubeDensity = 2200.0;
+constexpr double kCubeRatio = 0.722, kFluid = -10.0, kCubeTime = 2.4e-3;
+
+double cube_radius(int n) { return kCubeSide / (2 * n); }
+double cube_conductance(int n) {  // G of one bond, W/K
+  const double a = kCubeRatio * cube_radius(n);
+  return kCubeLambda * std::numbers::pi * a * a / (2 * cube_radius(n));
+}
+double cube_capacity(int n) { return kCubeHeat * kCubeDensity * std::pow(2 * cube_radius(n), 3); }  // J/K
+double cube_lambda_effective() { return kCubeLambda * std::numbers::pi * kCubeRatio * kCubeRatio / 4; }
+double cube_h() { return cube_lambda_effective() / (kCubeSide / 2); }
+
+std::string cube_case(int n) {
+  std::string text = fmt::format(R"(title = "A cube cooled by convection at Biot number 1"
+[packing]
+source = "lattice"
+lattice = "simple_cubic"
+box = [0.0, 0.0, 0.0, {L}, {L}, {L}]
+sites_per_edge = {n}
+[bonding]
+gap_tolerance = 0.001
+[materials.block]
+density = {rho}
+youngs_modulus_micro = 220e9
+radius_ratio = {ratio}
+cte = 2.25e-5
+conductivity_micro = {lambda}
+specific_heat = {c}
+[phases]
+default = "block"
+[dynamics]
+duration = {time}
+[temperature]
+source = "conduction"
+)",
+                                 fmt::arg("L", kCubeSide), fmt::arg("n", n), fmt::arg("rho", kCubeDensity),
+                                 fmt::arg("ratio", kCubeRatio), fmt::arg("lambda", kCubeLambda),
+                                 fmt::arg("c", kCubeHeat), fmt::arg("time", kCubeTime));
+  for (auto face : {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"})
+    text += fmt::format("[temperature.faces.{}]\ntype = \"convection\"\nh = {:.17g}\nambient = {}\n", face, cube_h(),
+                        kFluid);
+  return text;
+}
+
+// Prints the time, the step count, then "i j k dT" per particle of the last frame (lattice indices).
+constexpr const char* kCubeRead = R"(
+import json, os, sys
+import meshio
+run = sys.argv[1]
+s = json.load(open(run + "/summary.json"))
+print(s["simulated_time"], s["steps"])
+m = meshio.read(run + "/vtu/" + sorted(os.listdir(run + "/vtu"))[-1])
+x0 = m.points - m.point_data["displacement"]
+d = 2 * m.point_data["radius"]
+for x, r, t in zip(x0, m.point_data["radius"], m.point_data["temperature_change"]):
+    print(*(round((c - r) / (2 * r)) for c in x), repr(float(t)))
+)";
+
+struct CubeRun {
+  double time = 0;
+  std::int64_t steps = 0;
+  std::vector<std::array<int, 3>> index;
+  std::vector<double> temperature;
+};
+
+CubeRun run_cube(int n) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("cobeam_conduction_cube_{}", n);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "cube.toml") << cube_case(n);
+  CubeRun out;
+  const auto run = cobeam::test::shell(
+      fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "cube.toml").string(), (dir / "run").string()));
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto read = cobeam::test::python_check(dir, kCubeRead, dir / "run");
+  EXPECT_EQ(read.exit_code, 0) << read.output;
+  std::istringstream lines(read.output);
+  lines >> out.time >> out.steps;
+  std::array<int, 3> ijk{};
+  double T = 0;
+  while (lines >> ijk[0] >> ijk[1] >> ijk[2] >> T) out.index.push_back(ijk), out.temperature.push_back(T);
+  EXPECT_EQ(out.index.size(), static_cast<std::size_t>(n) * n * n);
+  return out;
+}
+
+// The cube's network written out as a stencil: n^3 nodes of capacity C, bonds G to the axis
+// neighbours, and each face node exchanging h d^2 with the fluid per face it lies on. Returns
+// u = T - T_fluid (index (i n + j) n + k) after `steps` forward-Euler steps of length dt from u = 1.
+std::vector<double> cube_euler(int n, double G, double C, double hA, double dt, std::int64_t steps) {
+  const auto at = [n](int i, int j, int k) { return static_cast<std::size_t>((i * n + j) * n + k); };
+  const std::array<std::array<int, 3>, 6> neighbours{{{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}};
+  std::vector<double> u(static_cast<std::size_t>(n) * n * n, 1.0), next(u.size());
+  for (std::int64_t s = 0; s < steps; ++s) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const double own = u[at(i, j, k)];
+          double q = 0;
+          for (const auto& [di, dj, dk] : neighbours) {
+            const int a = i + di, b = j + dj, c = k + dk;
+            if (a < 0 || a >= n || b < 0 || b >= n || c < 0 || c >= n)
+              q -= hA * own;  // a face of the cube: the fluid
+            else
+              q += G * (u[at(a, b, c)] - own);
+          }
+          next[at(i, j, k)] = own + dt * q / C;
+        }
+    u.swap(next);
+  }
+  return u;
+}
+
+// The plane wall of half-thickness L with convection Bi on both faces (Carslaw and Jaeger):
+// theta / theta_0 = sum_n C_n exp(-zeta_n^2 Fo) cos(zeta_n x / L), zeta tan zeta = Bi,
+// C_n = 4 sin zeta_n / (2 zeta_n + sin 2 zeta_n), x from the mid-plane.
+double plane_wall(double Bi, double Fo, double x_over_L) {
+  double sum = 0;
+  for (int n = 0; n < 200; ++n) {
+    double lo = n * std::numbers::pi + 1e-12, hi = n * std::numbers::pi + std::numbers::pi / 2 - 1e-12;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (mid * std::tan(mid) < Bi ? lo : hi) = mid;
+    }
+    const double z = 0.5 * (lo + hi);
+    sum += 4 * std::sin(z) / (2 * z + std::sin(2 * z)) * std::exp(-z * z * Fo) * std::cos(z * x_over_L);
+  }
+  return sum;
+}
+
+// The largest difference of a run to the continuum, the product of three plane walls at Bi = 1.
+double worst_to_continuum(const CubeRun& r, int n) {
+  const double L = kCubeSide / 2, d = 2 * cube_radius(n);
+  const double Fo = cube_lambda_effective() / (kCubeHeat * kCubeDensity) * r.time / (L * L);
+  EXPECT_GT(Fo, 0.2) << "the cube must have cooled well inside";
+  std::vector<double> wall(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) wall[static_cast<std::size_t>(k)] = plane_wall(1.0, Fo, ((k + 0.5) * d - L) / L);
+  double worst = 0;
+  for (std::size_t p = 0; p < r.index.size(); ++p) {
+    const auto& [i, j, k] = r.index[p];
+    const double continuum = kFluid - kFluid * wall[static_cast<std::size_t>(i)] * wall[static_cast<std::size_t>(j)] *
+                                          wall[static_cast<std::size_t>(k)];
+    worst = std::max(worst, std::abs(r.temperature[p] - continuum));
+  }
+  return worst;
+}
+
+// (1) A run against the forward-Euler solution of its network written out here as a stencil (a
+// face particle's share of the face is d^2; a corner's convection is the sum of its faces'), to
+// round-off. (2) Against the continuum, the product of three plane walls (Carslaw and Jaeger), at
+// two resolutions: the network puts a face's exchange at the centres of its surface layer, d/2
+// inside the face, which is first order in d/L, so the difference must fall about as d from
+// n = 10 to n = 20 (to at most 0.6 of it) and be a couple of per cent of the initial difference
+// at n = 20 (d/L = 0.1).
+TEST(ConductionRun, CubeCooledByConvectionAtBiotOne) {
+  const CubeRun coarse = run_cube(10);
+  const std::vector<double> stencil = cube_euler(10, cube_conductance(10), cube_capacity(10),
+                                                 cube_h() * std::pow(2 * cube_radius(10), 2),
+                                                 coarse.time / static_cast<double>(coarse.steps), coarse.steps);
+  for (std::size_t p = 0; p < coarse.index.size(); ++p) {
+    const auto& [i, j, k] = coarse.index[p];
+    // 1e-9: the same sums in another order, over the run's steps.
+    EXPECT_NEAR(coarse.temperature[p], kFluid - kFluid * stencil[static_cast<std::size_t>((i * 10 + j) * 10 + k)],
+                1e-9 * std::abs(kFluid))
+        << i << " " << j << " " << k;
+  }
+  const CubeRun fine = run_cube(20);
+  const double e10 = worst_to_continuum(coarse, 10), e20 = worst_to_continuum(fine, 20);
+  std::printf("largest difference to the continuum: %.4f K at n = 10, %.4f K at n = 20\n", e10, e20);
+  EXPECT_LT(e20, 0.6 * e10);
+  EXPECT_LT(e20, 0.02 * std::abs(kFluid));
 }
 
 }  // namespace
