@@ -2,14 +2,15 @@
 """Draws a cobeam cutting-plane slab (a slice CSV) as a stress map like the paper's Fig. 7.
 
 Each particle of the slab is a filled circle at its in-plane coordinates (u, v) with its radius to
-scale, coloured by a Zhou stress field in MPa: the first invariant tr(sigma) (default; drawn as its
+scale, coloured by a Zhou stress field in MPa (or, with --field temperature, the temperature change
+in K: a conducting run's field): the first invariant tr(sigma) (default; drawn as its
 positive part max(0, tr), as the paper does), the mean stress tr(sigma)/3 or von Mises, on the
 perceptually uniform viridis scale. Removed particles (alive = 0) are light grey. --outline-phases
 outlines the particles of every phase but the default one (phase 0), which shows the inclusion's
 boundary. The title is the case's `title` (from RUN_DIR/summary.json, the slice being in
 RUN_DIR/slices/; else the run folder's name) over the slab's step, time and temperature change.
 
-Usage: tools/plot_slice.py FILE.csv [--out FILE.png|FILE.pdf|FILE.svg] [--field first_invariant|mean|von_mises]
+Usage: tools/plot_slice.py FILE.csv [--out FILE.png|FILE.pdf|FILE.svg] [--field first_invariant|mean|von_mises|temperature]
                            [--positive-part | --no-positive-part] [--outline-phases] [--vmin MPA] [--vmax MPA]
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
@@ -28,10 +29,12 @@ from matplotlib.patches import Patch  # noqa: E402
 
 from figure_style import FIELD_MAP, case_title, check_out, read_summary, save  # noqa: E402
 
+# field: (column, name, scale to the unit drawn, unit)
 FIELDS = {
-    "first_invariant": ("stress_first_invariant_Pa", "tr(σ)"),
-    "mean": ("stress_mean_Pa", "tr(σ)/3"),
-    "von_mises": ("stress_von_mises_Pa", "von Mises stress"),
+    "first_invariant": ("stress_first_invariant_Pa", "tr(σ)", 1e-6, "MPa"),
+    "mean": ("stress_mean_Pa", "tr(σ)/3", 1e-6, "MPa"),
+    "von_mises": ("stress_von_mises_Pa", "von Mises stress", 1e-6, "MPa"),
+    "temperature": ("temperature_change_K", "temperature change ΔT", 1.0, "K"),
 }
 GEOMETRY = ("u_m", "v_m", "radius_m", "phase", "alive")
 
@@ -99,20 +102,21 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("slice_csv", help="slice CSV written by cobeam (first line a '# ' comment, then the header)")
     parser.add_argument("--out", help="PNG, PDF or SVG file (default: the CSV's name with .png)")
-    parser.add_argument("--field", choices=FIELDS, default="first_invariant", help="stress field (default %(default)s)")
+    parser.add_argument("--field", choices=FIELDS, default="first_invariant",
+                        help="stress field, or the temperature change (default %(default)s)")
     parser.add_argument("--positive-part", action=argparse.BooleanOptionalAction, default=None,
                         help="draw max(0, value) (default: on for first_invariant, as in the paper; off otherwise)")
     parser.add_argument("--outline-phases", action="store_true", help="outline particles of phase != 0")
-    parser.add_argument("--vmin", type=float, help="colour scale minimum (MPa)")
-    parser.add_argument("--vmax", type=float, help="colour scale maximum (MPa)")
+    parser.add_argument("--vmin", type=float, help="colour scale minimum (MPa; K for the temperature)")
+    parser.add_argument("--vmax", type=float, help="colour scale maximum (MPa; K for the temperature)")
     args = parser.parse_args()
     out = args.out or os.path.splitext(args.slice_csv)[0] + ".png"
     check_out("plot_slice.py", out)
 
-    column, name = FIELDS[args.field]
+    column, name, scale, unit = FIELDS[args.field]
     positive = args.field == "first_invariant" if args.positive_part is None else args.positive_part
     comment, d = read_slice(args.slice_csv, column)
-    value = d[column] * 1e-6  # MPa
+    value = d[column] * scale
     if positive:
         value = np.maximum(value, 0.0)
     alive = d["alive"] != 0
@@ -139,7 +143,7 @@ def main():
     ax.set_xlabel(f"{axes.group(1) if axes else 'u'} (m)")
     ax.set_ylabel(f"{axes.group(2) if axes else 'v'} (m)")
     label = f"positive part of {name}" if positive else name
-    fig.colorbar(live, ax=ax, label=f"{label} (MPa)")
+    fig.colorbar(live, ax=ax, label=f"{label} ({unit})")
     removed = int((~alive).sum())
     if removed:
         ax.legend(handles=[Patch(facecolor="0.85", label=f"removed ({removed})")], loc="upper left",

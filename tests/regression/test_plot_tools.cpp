@@ -21,7 +21,7 @@ using cobeam::test::shell;
 
 const char* kHeader =
     "id,u_m,v_m,x_m,y_m,z_m,radius_m,phase,alive,stress_first_invariant_Pa,stress_mean_Pa,stress_von_mises_Pa,"
-    "stress_xx_Pa,stress_yy_Pa,stress_zz_Pa,stress_yz_Pa,stress_xz_Pa,stress_xy_Pa";
+    "stress_xx_Pa,stress_yy_Pa,stress_zz_Pa,stress_yz_Pa,stress_xz_Pa,stress_xy_Pa,temperature_change_K";
 
 // A 12 x 12 square slab normal to x: a compressed disc of phase 1 (radius L/4) in a matrix in
 // tension, two removed particles. Returns the text; `bad_line` (1-based, > 2) gets a broken cell.
@@ -39,8 +39,8 @@ std::string slice_text(int bad_line = 0) {
       const int alive = id == 5 || id == 77 ? 0 : 1;
       const double trace = phase ? -45e6 : 13e6;
       const std::string x = 3 + id == bad_line ? "not-a-number" : "0.05";
-      text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},0,0,0,0,0,0\n", id, y, z, x, y, z, 0.95 * r, phase,
-                          alive, trace, trace / 3, std::abs(trace) / 2);
+      text += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},0,0,0,0,0,0,{}\n", id, y, z, x, y, z, 0.95 * r, phase,
+                          alive, trace, trace / 3, std::abs(trace) / 2, -30.0 * y / L);
     }
   }
   return text;
@@ -70,7 +70,7 @@ TEST(PlotSlice, DrawsEachFieldAsPng) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(png)) << r.output;
   EXPECT_GT(fs::file_size(png), 1000u);
-  for (const char* field : {"mean", "von_mises"}) {
+  for (const char* field : {"mean", "von_mises", "temperature"}) {
     const fs::path out = csv.parent_path() / (std::string("slice_") + field + ".png");
     fs::remove(out);
     r = shell(kPlot + csv.string() + " --field " + field + " --no-positive-part --out " + out.string());
