@@ -110,8 +110,9 @@ TEST(Composite, EqualCtesGiveZeroStressAndMatrixCteInAFreeBody) {
     std::stringstream ss(line);
     std::vector<double> v;
     for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
-    ASSERT_EQ(v.size(), 18u);
+    ASSERT_EQ(v.size(), 19u);
     EXPECT_LT(std::abs(v[3] - 0.05), half + 1e-6);  // current x within the slab (displacements ~1e-6 m)
+    EXPECT_EQ(v[18], 10.0);                          // the last frame's temperature change, uniform
     fibre += v[7] == 1 ? 1 : 0;
     ++rows;
   }
