@@ -4,6 +4,7 @@
 // conservation and thread-count independence of the bond heat flow on a disordered sample.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -12,6 +13,7 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/thermal/conduction.hpp"
+#include "cobeam/thermal/steady_conduction.hpp"
 #include "cobeam/thermal/thermal_network.hpp"
 #include "support/lattice_sample.hpp"
 #include "support/thread_count.hpp"
@@ -43,7 +45,8 @@ TEST(HeatConduction, BondConductanceIsTheSeriesLawOfItsHalves) {
   // Two materials and an interface conductance: the halves (cut where the spheres touch) and the
   // interface in series, each written out here.
   Material a = test::test_material(), b = test::test_material();
-  a.name = "a", b.name = "b";
+  a.name = "matrix";
+  b.name = "fibre";
   Packing p;
   p.box.lo = Vec3::Constant(-1e-2), p.box.hi = Vec3::Constant(1e-2);
   const double ri = 1e-3, rj = 1.5e-3;
@@ -183,6 +186,34 @@ TEST(HeatConduction, BondHeatFlowConservesAndIsThreadCountIndependent) {
   bond_heat_flow(m, net, T, two);
   EXPECT_NEAR(two[i], one[i] - net.conductance[k] * (T[j] - T[i]), 1e-12 * scale);
   EXPECT_NEAR(two[j], one[j] - net.conductance[k] * (T[i] - T[j]), 1e-12 * scale);
+}
+
+}  // namespace
+}  // namespace cobeam
+
+namespace cobeam {
+namespace {
+
+// The steady slab on a simple-cubic lattice: each column of n spheres carries G dT / (n - 1)
+// between layers (n - 1) d apart, so the effective conductivity is G / d = lambda_mu pi r_mu^2 / 4
+// along every axis, whatever the lattice's size.
+TEST(SteadyConduction, SimpleCubicSlabGivesLambdaMuPiRmuSquaredOverFour) {
+  const double r = 1e-3;
+  const Model m = cubic_lattice(8, 5, 6, r);
+  const ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  const double expected = kAlumina.conductivity_micro * kPi * std::pow(test::test_material().radius_ratio, 2) / 4;
+  for (int axis = 0; axis < 3; ++axis) {
+    const SteadySlab slab = steady_slab(m, net, axis, 1.2 * r);
+    EXPECT_NEAR(slab.conductivity, expected, 1e-8 * expected) << "axis " << axis;
+    const int n = std::array<int, 3>{8, 5, 6}[axis];
+    EXPECT_NEAR(slab.length, 2 * r * (n - 1), 1e-15) << "axis " << axis;
+    // The profile is linear between the held layers.
+    for (std::size_t p = 0; p < m.particles.size(); ++p) {
+      const double layer = (m.particles.position[p][axis] - r) / (2 * r);
+      EXPECT_NEAR(slab.temperature[p], layer / (n - 1), 1e-8) << p;
+    }
+  }
+  EXPECT_THROW((void)steady_slab(m, net, 0, 0.1 * r), UserError);  // a layer too thin to hold a particle
 }
 
 }  // namespace
