@@ -29,10 +29,11 @@ void bond_heat_flow(const Model& model, ThermalNetwork& network, std::span<const
   }
 }
 
-double stable_thermal_step(const Model& model, const ThermalNetwork& network) {
+double stable_thermal_step(const Model& model, const ThermalNetwork& network, std::span<const double> extra) {
+  COBEAM_VERIFY(extra.empty() || extra.size() == model.particles.size(), "one extra conductance per particle");
   double step = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < model.particles.size(); ++p) {
-    double sum = 0;
+    double sum = extra.empty() ? 0.0 : extra[p];
     model.incidence.for_each(p, [&](std::uint32_t k, bool) {
       if (!model.bonds.broken[k]) sum += network.conductance[k];
     });

@@ -16,8 +16,9 @@ namespace cobeam {
 void bond_heat_flow(const Model& model, ThermalNetwork& network, std::span<const double> temperature,
                     std::span<double> heat_in);
 
-/// min_i C_i / Σ_b G_b over the particles with an intact bond (s): forward Euler is stable at
-/// any step up to it (Gershgorin). Infinity when nothing conducts.
-double stable_thermal_step(const Model& model, const ThermalNetwork& network);
+/// min_i C_i / (Σ_b G_b + extra_i) over the intact bonds (s), extra_i a conductance to the outside
+/// (W/K per particle, as a convective face adds; empty: none): forward Euler is stable at any step
+/// up to it (Gershgorin). Infinity when nothing conducts.
+double stable_thermal_step(const Model& model, const ThermalNetwork& network, std::span<const double> extra = {});
 
 }  // namespace cobeam

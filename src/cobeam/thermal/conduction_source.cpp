@@ -120,13 +120,7 @@ class ConductionSource final : public TemperatureSource {
     for (int f = 0; f < 6; ++f)
       for (std::size_t k = 0; k < shares_.members[f].size(); ++k)
         extra[shares_.members[f][k]] += faces_[f]->surface_conductance() * shares_.area[f][k];
-    double step = stable_thermal_step(model_, network_);
-    for (std::size_t p = 0; p < extra.size(); ++p) {
-      double sum = extra[p];
-      model_.incidence.for_each(p, [&](std::uint32_t b, bool) { sum += network_.conductance[b]; });
-      if (sum > 0) step = std::min(step, network_.capacity[p] / sum);
-    }
-    return step;
+    return stable_thermal_step(model_, network_, extra);
   }
 
   // One Euler step of length h, from the field at time_ (its heat flows) to the field at `to`.

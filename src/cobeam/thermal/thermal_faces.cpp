@@ -76,28 +76,31 @@ Component<ThermalFacePtr> insulated_component() {
           [](const Config&, const std::string&, Problems&) -> ThermalFacePtr { return std::make_shared<Insulated>(); }};
 }
 
-Component<ThermalFacePtr> temperature_component() {
-  return {"temperature", "the face's layer held at a temperature change (a number or a table in time)",
-          [](Schema& s, const std::string& t) {
-            s.add(real(t + ".temperature", "K", "Temperature change the face's layer is held at").optional().range(-1e4, 1e4));
-            declare_table(s, t + ".temperature", "K");
+// A condition set by one value in time: t.KEY (within [-bound, bound]) or t.KEY_table.
+template <class Condition>
+Component<ThermalFacePtr> one_history_component(std::string name, std::string doc, std::string key, std::string unit,
+                                                std::string key_doc, double bound) {
+  return {std::move(name), std::move(doc),
+          [=](Schema& s, const std::string& t) {
+            s.add(real(t + "." + key, unit, key_doc).optional().range(-bound, bound));
+            declare_table(s, t + "." + key, unit);
           },
-          [](const Config& c, const std::string& t, Problems& problems) -> ThermalFacePtr {
-            auto history = value_or_table(c, t, "temperature", problems);
-            return history ? std::make_shared<HeldTemperature>(*history) : nullptr;
+          [key](const Config& c, const std::string& t, Problems& problems) -> ThermalFacePtr {
+            auto history = value_or_table(c, t, key, problems);
+            return history ? std::make_shared<Condition>(*history) : nullptr;
           }};
 }
 
+Component<ThermalFacePtr> temperature_component() {
+  return one_history_component<HeldTemperature>(
+      "temperature", "the face's layer held at a temperature change (a number or a table in time)", "temperature", "K",
+      "Temperature change the face's layer is held at", 1e4);
+}
+
 Component<ThermalFacePtr> flux_component() {
-  return {"flux", "a heat flux into the body through the face, shared by its layer's particles by area",
-          [](Schema& s, const std::string& t) {
-            s.add(real(t + ".flux", "W/m^2", "Heat flux into the body (negative: out)").optional().range(-1e9, 1e9));
-            declare_table(s, t + ".flux", "W/m^2");
-          },
-          [](const Config& c, const std::string& t, Problems& problems) -> ThermalFacePtr {
-            auto history = value_or_table(c, t, "flux", problems);
-            return history ? std::make_shared<Flux>(*history) : nullptr;
-          }};
+  return one_history_component<Flux>("flux",
+                                     "a heat flux into the body through the face, shared by its layer's particles by area",
+                                     "flux", "W/m^2", "Heat flux into the body (negative: out)", 1e9);
 }
 
 Component<ThermalFacePtr> convection_component() {

@@ -60,16 +60,14 @@ ThermalNetwork build_thermal_network(const Model& model, const std::vector<Therm
     });
   }
   net.entry_begin[p.size()] = e;
-  net.cut.assign(b.size(), 0);
   net.follow_breaks(b);
   return net;
 }
 
 void ThermalNetwork::follow_breaks(const Bonds& bonds) {
-  COBEAM_VERIFY(cut.size() == bonds.size(), "the network is not this model's");
+  COBEAM_VERIFY(bond_entries.size() == 2 * bonds.size(), "the network is not this model's");
   for (std::size_t k = 0; k < bonds.size(); ++k)
-    if (bonds.broken[k] && !cut[k]) {
-      cut[k] = 1;
+    if (bonds.broken[k] && entry_conductance[bond_entries[2 * k]] != 0) {
       entry_conductance[bond_entries[2 * k]] = 0;
       entry_conductance[bond_entries[2 * k + 1]] = 0;
     }

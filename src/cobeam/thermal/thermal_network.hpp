@@ -32,10 +32,10 @@ struct ThermalNetwork {
   std::vector<std::uint32_t> entry_begin, neighbour;
   std::vector<double> entry_conductance;
   std::vector<std::uint32_t> bond_entries;  // bond k's two entries: 2k (at its i end), 2k + 1 (at j)
-  std::vector<std::uint8_t> cut;            // the bonds whose entries are zeroed
 
-  /// Zeroes the entries of the bonds broken since the last call: a sequential pass over the
-  /// bonds' flags (a removed particle's bonds are broken with it).
+  /// Zeroes the entries of the bonds broken since the last call (an intact bond's G is > 0, so a
+  /// zero entry is one already followed): a sequential pass over the bonds' flags (a removed
+  /// particle's bonds are broken with it).
   void follow_breaks(const Bonds& bonds);
 };
 
