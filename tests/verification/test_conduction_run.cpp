@@ -24,6 +24,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
+struct CaseRun {
+  cobeam::test::ShellResult run, read;  // `cobeam run`, then the script reading its folder
+};
+
+// In a fresh folder temp/NAME: the case written out, `cobeam run` into NAME/run, and the Python
+// `script` on that run folder (only when the run succeeded).
+CaseRun run_and_read(const std::string& name, const std::string& case_text, const char* script) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << case_text;
+  CaseRun r;
+  r.run = cobeam::test::shell(
+      fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "case.toml").string(), (dir / "run").string()));
+  if (r.run.exit_code == 0) r.read = cobeam::test::python_check(dir, script, dir / "run");
+  return r;
+}
+
 constexpr const char* kCase = R"(title = "Heat conduction along a bar held hot at x = 0"
 [packing]
 source = "lattice"
@@ -63,14 +81,8 @@ for x, t in zip(x0, m.point_data["temperature_change"]):
 )";
 
 TEST(ConductionRun, HeldEndOfABarFollowsTheExactChainSolution) {
-  const fs::path dir = fs::temp_directory_path() / "cobeam_conduction_bar";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "bar.toml") << kCase;
-  const auto run = cobeam::test::shell(
-      fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "bar.toml").string(), (dir / "run").string()));
+  const auto [run, read] = run_and_read("cobeam_conduction_bar", kCase, kRead);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const auto read = cobeam::test::python_check(dir, kRead, dir / "run");
   ASSERT_EQ(read.exit_code, 0) << read.output;
 
   const double R = 1e-3, a = 0.722 * R, dT = 10.0;
@@ -136,14 +148,8 @@ for r in rows:
 // convective face gives heat to the cold fluid, the held face takes heat in to stay at +20 K.
 TEST(ConductionRun, HeatBooksCloseAndTheFluxFaceTakesInQAT) {
   for (const bool removals : {false, true}) {
-    const fs::path dir = fs::temp_directory_path() / fmt::format("cobeam_heat_books_{}", removals);
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    std::ofstream(dir / "case.toml") << heat_case(removals);
-    const auto run = cobeam::test::shell(
-        fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "case.toml").string(), (dir / "run").string()));
+    const auto [run, read] = run_and_read(fmt::format("cobeam_heat_books_{}", removals), heat_case(removals), kSeries);
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    const auto read = cobeam::test::python_check(dir, kSeries, dir / "run");
     ASSERT_EQ(read.exit_code, 0) << read.output;
     std::istringstream lines(read.output);
     double t, flux_face, convective, held, total, stored, removed, error, removed_particles;
@@ -231,7 +237,6 @@ s = json.load(open(run + "/summary.json"))
 print(s["simulated_time"], s["steps"])
 m = meshio.read(run + "/vtu/" + sorted(os.listdir(run + "/vtu"))[-1])
 x0 = m.points - m.point_data["displacement"]
-d = 2 * m.point_data["radius"]
 for x, r, t in zip(x0, m.point_data["radius"], m.point_data["temperature_change"]):
     print(*(round((c - r) / (2 * r)) for c in x), repr(float(t)))
 )";
@@ -244,15 +249,9 @@ struct CubeRun {
 };
 
 CubeRun run_cube(int n) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("cobeam_conduction_cube_{}", n);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::ofstream(dir / "cube.toml") << cube_case(n);
   CubeRun out;
-  const auto run = cobeam::test::shell(
-      fmt::format("{} run {} --out {} --quiet", COBEAM_BINARY, (dir / "cube.toml").string(), (dir / "run").string()));
+  const auto [run, read] = run_and_read(fmt::format("cobeam_conduction_cube_{}", n), cube_case(n), kCubeRead);
   EXPECT_EQ(run.exit_code, 0) << run.output;
-  const auto read = cobeam::test::python_check(dir, kCubeRead, dir / "run");
   EXPECT_EQ(read.exit_code, 0) << read.output;
   std::istringstream lines(read.output);
   lines >> out.time >> out.steps;
