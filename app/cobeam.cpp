@@ -161,14 +161,22 @@ int calibrate_command(const RunArgs& a) {
   cobeam::io::CalibrationCase cc = cobeam::io::read_calibration_case(a.case_file, a.overrides);
   const auto j = cobeam::run_calibration(cc.settings, a.out, cc.config.resolved());
   for (const auto& [name, m] : j["materials"].items()) {
-    fmt::print(
-        "{}: E_mu = {:.6g} Pa, r_mu = {:.5f} (nu_mu {:g})  ->  E = {:.5g} Pa ({:+.3f} %), nu = {:.4f} ({:+.4f}); "
-        "reachable nu [{:.3f}, {:.3f}], {} tensile evaluations\n",
-        name, m["micro"]["youngs_modulus"].get<double>(), m["micro"]["radius_ratio"].get<double>(),
-        m["micro"]["poisson_ratio"].get<double>(), m["check"]["youngs_modulus"].get<double>(),
-        100 * m["error"]["youngs_modulus_relative"].get<double>(), m["check"]["poisson_ratio"].get<double>(),
-        m["error"]["poisson_ratio"].get<double>(), m["reachable_poisson_ratio"][0].get<double>(),
-        m["reachable_poisson_ratio"][1].get<double>(), m["iterations"].get<int>());
+    if (m.contains("check"))
+      fmt::print(
+          "{}: E_mu = {:.6g} Pa, r_mu = {:.5f} (nu_mu {:g})  ->  E = {:.5g} Pa ({:+.3f} %), nu = {:.4f} ({:+.4f}); "
+          "reachable nu [{:.3f}, {:.3f}], {} tensile evaluations\n",
+          name, m["micro"]["youngs_modulus"].get<double>(), m["micro"]["radius_ratio"].get<double>(),
+          m["micro"]["poisson_ratio"].get<double>(), m["check"]["youngs_modulus"].get<double>(),
+          100 * m["error"]["youngs_modulus_relative"].get<double>(), m["check"]["poisson_ratio"].get<double>(),
+          m["error"]["poisson_ratio"].get<double>(), m["reachable_poisson_ratio"][0].get<double>(),
+          m["reachable_poisson_ratio"][1].get<double>(), m["iterations"].get<int>());
+    if (m.contains("conductivity_check")) {
+      const auto& k = m["conductivity_check"];
+      fmt::print("{}: lambda_mu = {:.6g} W/(m K)  ->  lambda = {:.5g} W/(m K) ({:+.2e} %), x {:.5g}, y {:.5g}, z {:.5g}\n",
+                 name, m["micro"]["conductivity"].get<double>(), k["conductivity"].get<double>(),
+                 100 * m["error"]["conductivity_relative"].get<double>(), k["conductivity_xyz"][0].get<double>(),
+                 k["conductivity_xyz"][1].get<double>(), k["conductivity_xyz"][2].get<double>());
+    }
   }
   fmt::print("calibration written to {}/calibration.json\n", a.out);
   return 0;
@@ -328,7 +336,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
 
   RunArgs cal;
-  CLI::App* cal_cmd = app.add_subcommand("calibrate", "Find E_mu and r_mu for the macro E and nu of each material");
+  CLI::App* cal_cmd = app.add_subcommand("calibrate", "Find E_mu and r_mu for the macro E and nu of each material, and lambda_mu for its conductivity");
   add_case_options(cal_cmd, cal, "Output folder (created): calibration.json");
 
   RunArgs ten;

@@ -85,4 +85,30 @@ TEST(AutoCalibration, MicroParametersAndAutoTogetherAreAnError) {
   EXPECT_NE(out.find("remove one of the two"), std::string::npos) << out;
 }
 
+// A conductivity target with calibration = "auto": lambda_mu found on the run's packing (after r_mu)
+// and used by the run, its check meeting the target; a changed target recalibrates.
+TEST(AutoCalibration, ConductivityTargetFindsLambdaMu) {
+  const fs::path dir = fs::temp_directory_path() / "cobeam_auto_calibration_conductivity";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string text = kCase;
+  text.replace(text.find("calibration = \"auto\""), 20, "calibration = \"auto\"\nconductivity = 1.4\nspecific_heat = 800.0");
+  std::ofstream(dir / "case.toml") << text;
+  const std::string base = std::string(COBEAM_BINARY) + " run " + (dir / "case.toml").string() + " --quiet --out ";
+  std::string out;
+  ASSERT_EQ(run(base + (dir / "a").string(), out), 0) << out;
+  const nlohmann::json a = summary(dir / "a");
+  const auto& cal = a["calibration"]["materials"]["glass"];
+  EXPECT_EQ(a["materials"]["glass"]["conductivity_micro"], cal["micro"]["conductivity"]);
+  EXPECT_NEAR(cal["conductivity_check"]["conductivity"].get<double>(), 1.4, 1e-8 * 1.4);
+
+  ASSERT_EQ(run(base + (dir / "b").string() + " --set materials.glass.conductivity=2.8", out), 0) << out;
+  const nlohmann::json b = summary(dir / "b");
+  EXPECT_EQ(b["calibration"]["not_reused_because"], "the conductivity target of 'glass' differs");
+  // Linear in lambda_mu: twice the target, twice lambda_mu (to the solves' tolerance).
+  EXPECT_NEAR(b["materials"]["glass"]["conductivity_micro"].get<double>(),
+              2 * a["materials"]["glass"]["conductivity_micro"].get<double>(),
+              1e-7 * a["materials"]["glass"]["conductivity_micro"].get<double>());
+}
+
 }  // namespace

@@ -10,6 +10,7 @@
 #include <random>
 #include <vector>
 
+#include "cobeam/calibrate/conductivity.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/thermal/conduction.hpp"
@@ -27,7 +28,7 @@ const ThermalMaterial kAlumina{30.0, 880.0};  // lambda_mu W/(m K), c_p J/(kg K)
 
 // A simple-cubic lattice of nx x ny x nz touching spheres of radius r: its bonds are the axis
 // neighbours only, all of length 2r.
-Model cubic_lattice(int nx, int ny, int nz, double r, Material mat = test::test_material()) {
+Packing cubic_packing(int nx, int ny, int nz, double r) {
   Packing p;
   p.box.hi = Vec3(2 * r * nx, 2 * r * ny, 2 * r * nz);
   for (int i = 0; i < nx; ++i)
@@ -36,9 +37,18 @@ Model cubic_lattice(int nx, int ny, int nz, double r, Material mat = test::test_
         p.centre.emplace_back((2 * i + 1) * r, (2 * j + 1) * r, (2 * k + 1) * r);
         p.radius.push_back(r);
       }
+  return p;
+}
+
+ModelBuildOptions touching_spheres(double r) {
   ModelBuildOptions o;
   o.gap_tolerance = 1e-6 * r;
-  return build_model(p, {mat}, std::vector<std::uint8_t>(p.size(), 0), o);
+  return o;
+}
+
+Model cubic_lattice(int nx, int ny, int nz, double r, Material mat = test::test_material()) {
+  const Packing p = cubic_packing(nx, ny, nz, r);
+  return build_model(p, {mat}, std::vector<std::uint8_t>(p.size(), 0), touching_spheres(r));
 }
 
 TEST(HeatConduction, BondConductanceIsTheSeriesLawOfItsHalves) {
@@ -214,6 +224,43 @@ TEST(SteadyConduction, SimpleCubicSlabGivesLambdaMuPiRmuSquaredOverFour) {
     }
   }
   EXPECT_THROW((void)steady_slab(m, net, 0, 0.1 * r), UserError);  // a layer too thin to hold a particle
+}
+
+}  // namespace
+}  // namespace cobeam
+
+namespace cobeam {
+namespace {
+
+// The calibration of lambda_mu inverts the simple-cubic closed form above: lambda_mu =
+// 4 lambda / (pi r_mu^2), to the conjugate gradients' tolerance (1e-10 of the heat: 1e-8 is ample).
+TEST(ConductivityCalibration, SimpleCubicGivesFourLambdaOverPiRmuSquared) {
+  const double r = 1e-3, target = 30.0;
+  const Material mat = test::test_material();
+  const ConductivityCalibration c = calibrate_conductivity(cubic_packing(7, 5, 6, r), mat, target, touching_spheres(r));
+  const double expected = 4 * target / (kPi * mat.radius_ratio * mat.radius_ratio);
+  EXPECT_NEAR(c.conductivity_micro, expected, 1e-8 * expected);
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(c.check.conductivity[axis], target, 1e-8 * target) << axis;
+  EXPECT_NEAR(c.unit.conductivity_micro, 1.0, 0.0);
+}
+
+// On a random packing the check meets the target (lambda is linear in lambda_mu); the three axes
+// differ by the packing's anisotropy, a few per cent at 512 particles, and lambda_mu / lambda is of
+// order 1 / (pi r_mu^2 / 4 x coordination / 6), the simple-cubic value scaled by the bonds per particle.
+TEST(ConductivityCalibration, RandomPackingMeetsTheTargetOnAverage) {
+  const double target = 30.0;
+  Box box;
+  box.hi = Vec3::Constant(0.02);
+  const Packing p = make_jittered_packing(box, 8, 0.05, 3);
+  ModelBuildOptions build;
+  build.gap_tolerance = 0.1 * 2.0 * p.mean_radius();
+  const Material mat = test::test_material();
+  const ConductivityCalibration c = calibrate_conductivity(p, mat, target, build);
+  EXPECT_NEAR(c.check.mean(), target, 1e-8 * target);
+  EXPECT_LT(c.check.anisotropy(), 0.1);
+  const double simple_cubic = 4 * target / (kPi * mat.radius_ratio * mat.radius_ratio);
+  EXPECT_GT(c.conductivity_micro, 0.2 * simple_cubic);
+  EXPECT_LT(c.conductivity_micro, 2.0 * simple_cubic);
 }
 
 }  // namespace

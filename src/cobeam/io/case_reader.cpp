@@ -67,6 +67,10 @@ void add_bonding_and_phase_keys(Schema& s) {
              "lambda_mu: thermal conductivity of the bonds (heat conduction; docs/theory/heat_conduction.md)")
             .optional()
             .range(1e-4, 1e5));
+  s.add(real("materials.*.conductivity", "W/(m K)",
+             "Macroscopic lambda: the calibration target of conductivity_micro (cobeam calibrate, or auto)")
+            .optional()
+            .range(1e-3, 1e4));
   s.add(real("materials.*.specific_heat", "J/(kg K)", "c_p: specific heat of the material (heat conduction)")
             .optional()
             .range(1.0, 1e5));
@@ -296,6 +300,11 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
       if (c.has(m + key))
         problems.add(c.where(m + key), m + key,
                      fmt::format("{}{} is found by calibration = \"auto\": remove one of the two", m, key));
+    if (c.has(m + "conductivity") && c.has(m + "conductivity_micro"))
+      problems.add(c.where(m + "conductivity_micro"), m + "conductivity_micro",
+                   fmt::format("{}conductivity_micro is found from {}conductivity by calibration = \"auto\": "
+                               "remove one of the two",
+                               m, m));
     for (const char* key : {"youngs_modulus", "poisson_ratio"})
       if (!c.has(m + key))
         problems.add(c.where(m + "calibration"), m + key,
@@ -319,6 +328,7 @@ Material read_material(const Config& c, const std::string& name, bool need_micro
   if (c.has(m + "youngs_modulus_micro")) mat.youngs_modulus_micro = c.real(m + "youngs_modulus_micro");
   if (c.has(m + "radius_ratio")) mat.radius_ratio = c.real(m + "radius_ratio");
   if (c.has(m + "conductivity_micro")) mat.conductivity_micro = c.real(m + "conductivity_micro");
+  if (c.has(m + "conductivity")) mat.conductivity = c.real(m + "conductivity");
   if (c.has(m + "specific_heat")) mat.specific_heat = c.real(m + "specific_heat");
   return mat;
 }
@@ -493,16 +503,25 @@ CalibrationSettings translate_calibration(const Config& c) {
                    "a calibration target needs both youngs_modulus and poisson_ratio");
       continue;
     }
-    if (!has_e) continue;
+    const bool has_lambda = c.has(m + "conductivity");
+    if (!has_e && !has_lambda) continue;
     CalibrationSettings::Target t;
     t.material = read_material(c, name, false, problems);
-    t.youngs_modulus = c.real(m + "youngs_modulus");
-    t.poisson_ratio = c.real(m + "poisson_ratio");
+    if (has_e) {
+      t.youngs_modulus = c.real(m + "youngs_modulus");
+      t.poisson_ratio = c.real(m + "poisson_ratio");
+    } else if (!c.has(m + "radius_ratio")) {
+      problems.add(c.where(m + "conductivity"), m + "radius_ratio",
+                   "a conductivity target without youngs_modulus and poisson_ratio needs the radius_ratio given "
+                   "(it sets the bonds' sections)");
+    }
+    t.conductivity = t.material.conductivity;
     s.targets.push_back(t);
   }
   if (s.targets.empty() && problems.empty())
     problems.add(c.where("materials"), "materials",
-                 "nothing to calibrate: give youngs_modulus and poisson_ratio for at least one material");
+                 "nothing to calibrate: give youngs_modulus and poisson_ratio, or conductivity, for at least one "
+                 "material");
   s.options = read_calibration_options(c, problems);
   problems.throw_if_any();
   return s;

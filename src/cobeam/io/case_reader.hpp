@@ -32,7 +32,9 @@ struct CalibrationSettings {
   bool correct_density_for_packing_fraction = true;
   struct Target {
     Material material;
-    double youngs_modulus = 0, poisson_ratio = 0;
+    double youngs_modulus = 0, poisson_ratio = 0;  // 0: no mechanical target (the micro values given)
+    bool mechanical() const { return youngs_modulus > 0; }
+    std::optional<double> conductivity;  // W/(m K): calibrate lambda_mu too (after r_mu, which sets the sections)
   };
   std::vector<Target> targets;
   CalibrationOptions options;

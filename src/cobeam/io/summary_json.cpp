@@ -216,6 +216,9 @@ json materials_json(const std::vector<Material>& materials) {
               {"density", m.density}};
     if (m.youngs_modulus) e["youngs_modulus"] = *m.youngs_modulus;
     if (m.poisson_ratio) e["poisson_ratio"] = *m.poisson_ratio;
+    if (m.conductivity_micro) e["conductivity_micro"] = *m.conductivity_micro;
+    if (m.conductivity) e["conductivity"] = *m.conductivity;
+    if (m.specific_heat) e["specific_heat"] = *m.specific_heat;
     j[m.name] = e;
   }
   return j;

@@ -19,6 +19,7 @@ struct Material {
   // Heat conduction (temperature.source = "conduction"; docs/theory/heat_conduction.md).
   std::optional<double> conductivity_micro;  // lambda_mu, W/(m K), of the bonds
   std::optional<double> specific_heat;       // c_p, J/(kg K)
+  std::optional<double> conductivity;        // lambda, W/(m K): the calibration target of lambda_mu
 
   double shear_modulus_micro() const { return youngs_modulus_micro / (2.0 * (1.0 + poisson_ratio_micro)); }
 };

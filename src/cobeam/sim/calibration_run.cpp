@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "cobeam/calibrate/conductivity.hpp"
 #include "cobeam/core/atomic_file.hpp"
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
@@ -31,21 +32,24 @@ nlohmann::json measurement_json(const MacroMeasurement& m) {
           {"converged", m.converged}};
 }
 
-nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann::json& resolved_case) {
-  const auto start = std::chrono::steady_clock::now();
-  const Packing packing = make_packing(s.packing);
-  const ModelBuildOptions build = model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction);
+nlohmann::json conductivity_json(const ConductivityMeasurement& m) {
+  return {{"conductivity_micro", m.conductivity_micro},
+          {"conductivity", m.mean()},
+          {"conductivity_xyz", axes_json(m.conductivity)},
+          {"conductivity_anisotropy", m.anisotropy()}};
+}
 
-  nlohmann::json j;
-  j["version"] = COBEAM_VERSION;
-  j["git_commit"] = COBEAM_GIT_COMMIT;
-  j["packing"] = packing_record(packing, s.targets.front().material, build);
-  for (const auto& target : s.targets) {
-    log::info("calibrating {}: target E = {:g} Pa, nu = {:g}", target.material.name, target.youngs_modulus,
-              target.poisson_ratio);
+// One material's record: its mechanical calibration (E, nu) when it has those targets, then its
+// conductivity's, on the r_mu found (or given), which sets the bonds' sections.
+nlohmann::json material_json(const Packing& packing, const io::CalibrationSettings::Target& target,
+                             const ModelBuildOptions& build, const io::CalibrationSettings& s) {
+  nlohmann::json m;
+  Material mat = target.material;
+  if (target.mechanical()) {
+    log::info("calibrating {}: target E = {:g} Pa, nu = {:g}", mat.name, target.youngs_modulus, target.poisson_ratio);
     const CalibrationResult r =
-        calibrate_material(packing, target.material, target.youngs_modulus, target.poisson_ratio, build, s.options);
-    nlohmann::json m;
+        calibrate_material(packing, mat, target.youngs_modulus, target.poisson_ratio, build, s.options);
+    mat = r.micro;
     m["target"] = {{"youngs_modulus", target.youngs_modulus}, {"poisson_ratio", target.poisson_ratio}};
     m["micro"] = {{"youngs_modulus", r.micro.youngs_modulus_micro},
                   {"radius_ratio", r.micro.radius_ratio},
@@ -56,8 +60,31 @@ nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann
     m["reachable_poisson_ratio"] = {r.poisson_min, r.poisson_max};
     m["iterations"] = r.search.size();
     for (const auto& step : r.search) m["search"].push_back(measurement_json(step));
-    j["materials"][target.material.name] = m;
   }
+  if (target.conductivity) {
+    log::info("calibrating {}: target lambda = {:g} W/(m K) with r_mu = {:.5f}", mat.name, *target.conductivity,
+              mat.radius_ratio);
+    const ConductivityCalibration c = calibrate_conductivity(packing, mat, *target.conductivity, build);
+    m["target"]["conductivity"] = *target.conductivity;
+    m["micro"]["conductivity"] = c.conductivity_micro;
+    if (!target.mechanical()) m["micro"]["radius_ratio"] = mat.radius_ratio;
+    m["conductivity_unit"] = conductivity_json(c.unit);
+    m["conductivity_check"] = conductivity_json(c.check);
+    m["error"]["conductivity_relative"] = c.check.mean() / *target.conductivity - 1.0;
+  }
+  return m;
+}
+
+nlohmann::json calibration_json(const io::CalibrationSettings& s, const nlohmann::json& resolved_case) {
+  const auto start = std::chrono::steady_clock::now();
+  const Packing packing = make_packing(s.packing);
+  const ModelBuildOptions build = model_build_options(packing, s.bonding, s.correct_density_for_packing_fraction);
+
+  nlohmann::json j;
+  j["version"] = COBEAM_VERSION;
+  j["git_commit"] = COBEAM_GIT_COMMIT;
+  j["packing"] = packing_record(packing, s.targets.front().material, build);
+  for (const auto& target : s.targets) j["materials"][target.material.name] = material_json(packing, target, build, s);
   j["options"] = {{"poisson_tolerance", s.options.poisson_tolerance},
                   {"radius_ratio_range", {s.options.radius_ratio_min, s.options.radius_ratio_max}},
                   {"strain", s.options.tensile.strain},
@@ -133,6 +160,8 @@ std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlo
         mismatch = fmt::format("the targets of '{}' differ", mat.name);
       else if (m.value("/micro/poisson_ratio"_json_pointer, 0.0) != mat.poisson_ratio_micro)
         mismatch = fmt::format("the poisson_ratio_micro of '{}' differs", mat.name);
+      else if (m.value("/target/conductivity"_json_pointer, 0.0) != mat.conductivity.value_or(0))
+        mismatch = fmt::format("the conductivity target of '{}' differs", mat.name);
     }
   }
   if (!mismatch.empty()) {
@@ -146,7 +175,7 @@ std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlo
     cs.correct_density_for_packing_fraction = run.correct_density_for_packing_fraction;
     for (std::size_t index : a.materials) {
       const Material& mat = run.materials[index];
-      cs.targets.push_back({mat, *mat.youngs_modulus, *mat.poisson_ratio});
+      cs.targets.push_back({mat, *mat.youngs_modulus, *mat.poisson_ratio, mat.conductivity});
     }
     cs.options = a.options;
     file = calibration_json(cs, resolved_case);
@@ -161,7 +190,9 @@ std::vector<Material> resolve_auto_calibration(const RunSettings& run, const nlo
     const auto& m = file["materials"][mat.name];
     mat.youngs_modulus_micro = m["micro"]["youngs_modulus"].get<double>();
     mat.radius_ratio = m["micro"]["radius_ratio"].get<double>();
+    if (mat.conductivity) mat.conductivity_micro = m["micro"]["conductivity"].get<double>();
     record["materials"][mat.name] = {{"micro", m["micro"]}, {"check", m["check"]}};
+    if (mat.conductivity) record["materials"][mat.name]["conductivity_check"] = m["conductivity_check"];
     if (mismatch.empty())
       log::info("calibration of {} reused from {}: E_mu = {:.6g} Pa, r_mu = {:.5f}", mat.name, a.file,
                 mat.youngs_modulus_micro, mat.radius_ratio);

@@ -47,9 +47,10 @@ std::vector<ThermalMaterial> thermal_materials(const std::vector<Material>& mate
   std::vector<ThermalMaterial> out;
   for (const Material& m : materials) {
     if (!m.conductivity_micro || !m.specific_heat)
-      throw UserError(fmt::format("temperature.source = \"conduction\" needs materials.{}.conductivity_micro and "
-                                  "materials.{}.specific_heat",
-                                  m.name, m.name));
+      throw UserError(fmt::format("temperature.source = \"conduction\" needs materials.{0}.conductivity_micro (or "
+                                  "materials.{0}.conductivity with calibration = \"auto\", or `cobeam calibrate`) and "
+                                  "materials.{0}.specific_heat",
+                                  m.name));
     out.push_back({*m.conductivity_micro, *m.specific_heat});
   }
   return out;
