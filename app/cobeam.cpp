@@ -249,6 +249,7 @@ int tensile_command(const RunArgs& a) {
   j["poisson_ratio"] = m.mean_poisson_ratio();
   j["youngs_modulus_xyz"] = {m.youngs_modulus.x(), m.youngs_modulus.y(), m.youngs_modulus.z()};
   j["poisson_ratio_xyz"] = {m.poisson_ratio.x(), m.poisson_ratio.y(), m.poisson_ratio.z()};
+  for (const cobeam::Vec3& e : m.strain) j["strain_xyz"].push_back({e.x(), e.y(), e.z()});
   j["converged"] = m.converged;
   j["wall_seconds"] = seconds;
   j["case"] = tc.config.resolved();

@@ -21,6 +21,7 @@ MacroMeasurement measure_macro(const Packing& packing, const Material& material,
     const TensileResult t = tensile_test(model, axis, options);
     m.youngs_modulus[axis] = t.youngs_modulus;
     m.poisson_ratio[axis] = t.poisson_ratio;
+    m.strain[axis] = t.strain;
     m.converged = m.converged && t.converged;
     if (!t.converged)
       log::warn("tensile test along {} did not reach the residual {:g} in {} steps (residual {:.3g})", "xyz"[axis],

@@ -2,6 +2,7 @@
 // Calibration of the micro parameters (E_mu, r_mu) of one material to macroscopic targets (E, nu)
 // on a given packing (docs/theory/calibration.md): nu depends on r_mu only, so a safeguarded secant search
 // on r_mu meets the nu target; E is linear in E_mu, so one rescale meets the E target exactly.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct MacroMeasurement {  // one tensile test per axis, and their means
   double youngs_modulus_micro = 0;
   Vec3 youngs_modulus = Vec3::Zero();  // along x, y, z, Pa
   Vec3 poisson_ratio = Vec3::Zero();
+  // strain[a]: the gauge strains along x, y, z of the test loaded along a (the directional Poisson
+  // ratios nu_ab = -strain[a][b] / strain[a][a] of an anisotropic sample).
+  std::array<Vec3, 3> strain{Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   double mean_youngs_modulus() const { return youngs_modulus.mean(); }
   double mean_poisson_ratio() const { return poisson_ratio.mean(); }
   bool converged = true;
