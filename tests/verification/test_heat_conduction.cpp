@@ -7,11 +7,15 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <numeric>
+#include <numeric>
 #include <random>
 #include <vector>
 
 #include "cobeam/calibrate/conductivity.hpp"
 #include "cobeam/core/error.hpp"
+#include "cobeam/geometry/face_layers.hpp"
+#include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/thermal/conduction.hpp"
 #include "cobeam/thermal/steady_conduction.hpp"
@@ -261,6 +265,74 @@ TEST(ConductivityCalibration, RandomPackingMeetsTheTargetOnAverage) {
   const double simple_cubic = 4 * target / (kPi * mat.radius_ratio * mat.radius_ratio);
   EXPECT_GT(c.conductivity_micro, 0.2 * simple_cubic);
   EXPECT_LT(c.conductivity_micro, 2.0 * simple_cubic);
+}
+
+}  // namespace
+}  // namespace cobeam
+
+namespace cobeam {
+namespace {
+
+// A semi-infinite solid whose surface is stepped to dT at t = 0: T = dT erfc(x / (2 sqrt(kappa t))).
+// The solid is a bar along x whose x = 0 face layer is held; kappa = lambda / (rho c) with lambda
+// the network's own, from the steady slab along x, and rho c = sum C / box volume, so the
+// comparison is of the network's transient with the continuum's at the same properties. Returns
+// the largest difference of a layer's mean (one diameter wide) from erfc at its mean distance
+// from the held plane, when sqrt(kappa t) has reached `depth` diameters.
+double worst_erfc_difference(const Model& m, double depth) {
+  ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  const double d = 2 * m.particles.mean_radius();
+  const double lambda = steady_slab(m, net, 0, d).conductivity;
+  const double kappa = lambda / (std::accumulate(net.capacity.begin(), net.capacity.end(), 0.0) / m.box.volume());
+  const FaceLayers layers = find_face_layers(m.particles, m.box, d);
+  std::vector<std::uint8_t> held(m.particles.size(), 0);
+  std::vector<double> T(m.particles.size(), 0.0), q(m.particles.size(), 0.0);
+  double surface = 0;
+  for (std::uint32_t p : layers.members[0]) held[p] = 1, T[p] = 1.0, surface += m.particles.position[p].x();
+  surface /= static_cast<double>(layers.members[0].size());
+  const double dt = 0.5 * stable_thermal_step(m, net), end = std::pow(depth * d, 2) / kappa;
+  double t = 0;
+  for (; t < end; t += dt) {
+    bond_heat_flow(m, net, T, q);
+    for (std::size_t p = 0; p < T.size(); ++p)
+      if (!held[p]) T[p] += dt * q[p] / net.capacity[p];
+  }
+  const auto bins = static_cast<std::size_t>(4 * depth);  // the far end stays at erfc(2) of the step
+  std::vector<double> x_sum(bins, 0), t_sum(bins, 0), count(bins, 0);
+  for (std::size_t p = 0; p < T.size(); ++p) {
+    const double x = m.particles.position[p].x() - surface;
+    const auto bin = static_cast<std::size_t>(std::floor(x / d + 0.5));
+    if (held[p] || bin >= bins) continue;
+    x_sum[bin] += x, t_sum[bin] += T[p], count[bin] += 1;
+  }
+  double worst = 0;
+  for (std::size_t b = 1; b < bins; ++b)
+    if (count[b] > 0)
+      worst = std::max(worst, std::abs(t_sum[b] / count[b] - std::erfc(x_sum[b] / count[b] / (2 * std::sqrt(kappa * t)))));
+  return worst;
+}
+
+Model jittered_bar(int sites) {
+  Box box;
+  box.hi = Vec3(1e-3 * sites, 0.006, 0.006);
+  const Packing packing = make_jittered_packing(box, sites, 0.05, 7);
+  ModelBuildOptions build;
+  build.gap_tolerance = 0.1 * 2 * packing.mean_radius();
+  return build_model(packing, {test::test_material()}, std::vector<std::uint8_t>(packing.size(), 0), build);
+}
+
+// On a simple-cubic bar the network is the heat equation's central-difference scheme: erfc to
+// second order in d / sqrt(kappa t) (1e-3 of dT at 10 diameters; measured 1e-4). On a jittered
+// FCC bar (coordination 6.4) the difference is first order: the layer at the held face has
+// smaller spheres (they touch the wall), hence thinner bonds, a surface resistance the transient
+// feels at once and the steady slab spreads over the bar. Measured 6.3 % of dT at 10 diameters and
+// 3.5 % at 20: at most 4 % at 20, and at most 0.65 of the coarser difference (first order: 0.5).
+TEST(HeatConduction, SurfaceStepIntoASemiInfiniteSolidFollowsErfc) {
+  EXPECT_LT(worst_erfc_difference(cubic_lattice(60, 4, 4, 5e-4), 10), 1e-3);
+  const double coarse = worst_erfc_difference(jittered_bar(60), 10);
+  const double fine = worst_erfc_difference(jittered_bar(120), 20);
+  EXPECT_LT(fine, 0.04);
+  EXPECT_LT(fine, 0.65 * coarse);
 }
 
 }  // namespace
