@@ -350,3 +350,92 @@ TEST(ConductionRun, CubeCooledByConvectionAtBiotOne) {
 }
 
 }  // namespace
+
+namespace {
+
+// temperature.initial_by_material: a fibre starting 120 K hotter than its matrix, every face
+// insulated. The heat stays in the body, so the field settles to the capacity-weighted mean of the
+// initial one, sum C_i T0_i / sum C_i with C_i proportional to c_p rho R_i^3 (the packing-fraction
+// factor is common). Run for about 20 diffusion times of the cube: the slowest mode has decayed to
+// round-off, so 1e-9 K for both the spread and the mean (measured 2e-13).
+constexpr const char* kPhaseCase = R"(title = "Two materials starting at different temperatures, insulated"
+[packing]
+source = "jittered"
+box = [0.0, 0.0, 0.0, 0.02, 0.02, 0.02]
+sites_per_edge = 10
+[materials.matrix]
+density = 3900.0
+youngs_modulus_micro = 3.2e12
+radius_ratio = 0.5
+cte = 7.5e-6
+conductivity_micro = 2000.0
+specific_heat = 2.0
+[materials.fibre]
+density = 2700.0
+youngs_modulus_micro = 2.4e12
+radius_ratio = 0.3
+cte = 2.25e-5
+conductivity_micro = 5000.0
+specific_heat = 3.0
+[phases]
+default = "matrix"
+[[phases.inclusions]]
+material = "fibre"
+shape = "cylinder"
+centre = [0.01, 0.01, 0.01]
+axis = [1.0, 0.0, 0.0]
+radius = 0.005
+[dynamics]
+duration = 0.05
+density_scale = 1e4
+[dynamics.damping]
+kind = "local"
+coefficient = 0.3
+[temperature]
+source = "conduction"
+initial = -20.0
+[temperature.initial_by_material]
+fibre = 100.0
+)";
+
+// Prints the weighted mean of the first frame's field, the last frame's min and max, and the first
+// frame's lowest fibre and highest matrix value.
+constexpr const char* kPhaseRead = R"(
+import json, os, sys
+import numpy as np, meshio
+run = sys.argv[1]
+s = json.load(open(run + "/summary.json"))
+names = sorted(s["phases"], key=lambda n: s["phases"][n]["index"])
+frames = sorted(os.listdir(run + "/vtu"))
+first, last = meshio.read(run + "/vtu/" + frames[0]), meshio.read(run + "/vtu/" + frames[-1])
+phase = first.point_data["phase"].astype(int)
+mat = [s["materials"][n] for n in names]
+weight = np.array([mat[k]["specific_heat"] * mat[k]["density"] for k in phase]) * first.point_data["radius"] ** 3
+T0, T1 = first.point_data["temperature_change"], last.point_data["temperature_change"]
+print(repr(np.sum(weight * T0) / np.sum(weight)), repr(T1.min()), repr(T1.max()), T0[phase == 1].min(), T0[phase == 0].max())
+)";
+
+TEST(ConductionRun, InitialFieldPerMaterialSettlesToTheCapacityWeightedMean) {
+  const auto [run, read] = run_and_read("cobeam_conduction_initial_phase", kPhaseCase, kPhaseRead);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  ASSERT_EQ(read.exit_code, 0) << read.output;
+  std::istringstream in(read.output);
+  double mean = 0, low = 0, high = 0, fibre_start = 0, matrix_start = 0;
+  ASSERT_TRUE(in >> mean >> low >> high >> fibre_start >> matrix_start) << read.output;
+  EXPECT_EQ(fibre_start, 100.0);
+  EXPECT_EQ(matrix_start, -20.0);
+  EXPECT_NEAR(low, mean, 1e-9);
+  EXPECT_NEAR(high, mean, 1e-9);
+  EXPECT_GT(mean, 0.0) << "the fibre's heat reached the matrix";
+}
+
+TEST(ConductionRun, InitialFieldOfAnUnknownMaterialIsAnError) {
+  std::string text = kPhaseCase;
+  text.replace(text.find("fibre = 100.0"), 13, "fiber = 100.0");
+  const auto [run, read] = run_and_read("cobeam_conduction_initial_unknown", text, kPhaseRead);
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("temperature.initial_by_material.fiber"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("no material named 'fiber'"), std::string::npos) << run.output;
+}
+
+}  // namespace

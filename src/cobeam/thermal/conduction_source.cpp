@@ -1,12 +1,14 @@
 // temperature.source = "conduction": the field evolves by heat conduction through the bonds
-// (docs/theory/heat_conduction.md), from a uniform initial temperature change, with a thermal
+// (docs/theory/heat_conduction.md), from an initial temperature change (uniform, or per material), with a thermal
 // condition on each face of the box. Forward Euler, in as many equal sub-steps per call as its
 // stable step needs (one per mechanical step in practice: the thermal step is far longer).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cobeam/core/case_values.hpp"
 #include "cobeam/core/log.hpp"
@@ -56,6 +58,27 @@ std::vector<ThermalMaterial> thermal_materials(const std::vector<Material>& mate
   return out;
 }
 
+// The field at t = 0: `initial`, or the value given for the particle's material.
+std::vector<double> initial_field(const Model& model, const ConductionSettings& s) {
+  std::vector<double> by_phase(model.materials.size(), s.initial);
+  for (const auto& [name, value] : s.initial_by_material) {
+    const auto it = std::find_if(model.materials.begin(), model.materials.end(),
+                                 [&](const Material& m) { return m.name == name; });
+    if (it == model.materials.end())
+      throw UserError(fmt::format("temperature.initial_by_material.{}: no particle is made of '{}'", name, name));
+    by_phase[static_cast<std::size_t>(it - model.materials.begin())] = value;
+  }
+  std::vector<double> field(model.particles.size());
+  for (std::size_t p = 0; p < field.size(); ++p) field[p] = by_phase[model.particles.phase[p]];
+  return field;
+}
+
+std::string describe_start(const ConductionSettings& s) {
+  std::string text = fmt::format("dT = {:g} K", s.initial);
+  for (const auto& [name, value] : s.initial_by_material) text += fmt::format(", {} at {:g} K", name, value);
+  return text;
+}
+
 // Faces left empty are insulated.
 std::array<ThermalFacePtr, 6> with_insulated(std::array<ThermalFacePtr, 6> faces) {
   for (ThermalFacePtr& f : faces)
@@ -71,10 +94,11 @@ class ConductionSource final : public TemperatureSource {
         network_(build_thermal_network(model, thermal_materials(model.materials),
                                        {s.interface_conductance, s.density_scale})),
         shares_(face_shares(model, layers)),
-        temperature_(model.particles.size(), s.initial),
+        temperature_(initial_field(model, s)),
         heat_(model.particles.size(), 0.0),
         counted_(model.particles.alive),
-        initial_(s.initial) {
+        initial_(temperature_),
+        start_(describe_start(s)) {
     step_ = stable_step();
     hold(0.0);
     ledger_.stored = stored_heat();
@@ -95,7 +119,7 @@ class ConductionSource final : public TemperatureSource {
     std::string faces;
     for (int f = 0; f < 6; ++f)
       if (faces_[f]->describe() != "insulated") faces += fmt::format("; {} {}", face_names[f], faces_[f]->describe());
-    return fmt::format("heat conduction from dT = {:g} K, stable step {:.4g} s{}", initial_, step_,
+    return fmt::format("heat conduction from {}, stable step {:.4g} s{}", start_, step_,
                        faces.empty() ? "; every face insulated" : faces);
   }
   void save(ArchiveWriter& out) const override {
@@ -163,14 +187,14 @@ class ConductionSource final : public TemperatureSource {
     for (std::size_t p = 0; p < counted_.size(); ++p)
       if (counted_[p] && !model_.particles.alive[p]) {
         counted_[p] = 0;
-        ledger_.removed += network_.capacity[p] * (temperature_[p] - initial_);
+        ledger_.removed += network_.capacity[p] * (temperature_[p] - initial_[p]);
       }
   }
 
   double stored_heat() const {
     return deterministic_sum(static_cast<std::ptrdiff_t>(temperature_.size()), [&](std::ptrdiff_t p) {
       return counted_[static_cast<std::size_t>(p)] ? network_.capacity[static_cast<std::size_t>(p)] *
-                                                         (temperature_[static_cast<std::size_t>(p)] - initial_)
+                                                         (temperature_[static_cast<std::size_t>(p)] - initial_[static_cast<std::size_t>(p)])
                                                    : 0.0;
     });
   }
@@ -182,12 +206,18 @@ class ConductionSource final : public TemperatureSource {
   std::vector<double> temperature_, heat_;  // K per particle; W per particle (scratch)
   std::vector<std::uint8_t> counted_;       // the particles whose heat the ledger still stores
   double step_ = 0, time_ = 0;              // s
-  double initial_ = 0;                      // K
+  std::vector<double> initial_;             // K per particle: the field at t = 0, the stored heat's zero
+  std::string start_;                       // the initial field, for describe()
   HeatLedger ledger_;
 };
 
 void declare_keys(Schema& s, const std::string& t) {
   s.add(real(t + ".initial", "K", "Conduction: the uniform temperature change at t = 0, from the stress-free bonding state (a quench from an unstressed body: 0)").default_value(0.0).range(-1e4, 1e4));
+  s.add(real(t + ".initial_by_material.*", "K",
+             "Conduction: the temperature change at t = 0 of the particles of material NAME (the key), instead of "
+             "initial")
+            .optional()
+            .range(-1e4, 1e4));
   s.add(real(t + ".interface_conductance", "W/(m^2 K)",
              "Conduction: a Kapitza conductance on the bonds between two phases (absent: perfect contact)")
             .optional()
@@ -200,6 +230,14 @@ void declare_keys(Schema& s, const std::string& t) {
 TemperatureSourceMaker read_keys(const Config& c, const std::string& t, Problems& problems) {
   ConductionSettings s;
   s.initial = c.real(t + ".initial");
+  const auto materials = c.names("materials");
+  for (const std::string& name : c.names(t + ".initial_by_material")) {
+    const std::string key = t + ".initial_by_material." + name;
+    if (std::find(materials.begin(), materials.end(), name) == materials.end())
+      problems.add(c.where(key), key, fmt::format("no material named '{}' (defined: {})", name, fmt::join(materials, ", ")));
+    else
+      s.initial_by_material[name] = c.real(key);
+  }
   if (c.has(t + ".interface_conductance")) s.interface_conductance = c.real(t + ".interface_conductance");
   s.density_scale = c.real("dynamics.density_scale");
   for (int f = 0; f < 6; ++f)

@@ -2,8 +2,10 @@
 // The conducting temperature source (temperature.source = "conduction"; the case keys and the
 // method in docs/theory/heat_conduction.md), for code that builds one without a case (benches).
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/model/model.hpp"
@@ -14,13 +16,15 @@ namespace cobeam {
 
 struct ConductionSettings {
   double initial = 0;                          // K, from the bonding state
+  std::map<std::string, double> initial_by_material;  // K: the particles of these materials start here instead
   std::optional<double> interface_conductance;  // W/(m^2 K)
   double density_scale = 1;                    // divided out of the capacities
   std::array<ThermalFacePtr, 6> faces;          // face_names order; empty: insulated
 };
 
 /// Builds the network of `model` (whose materials must have conductivity_micro and specific_heat)
-/// and applies `settings.faces` to the layers. The model and the layers must outlive the source.
+/// and applies `settings.faces` to the layers. Throws UserError when initial_by_material names a
+/// material no particle has. The model and the layers must outlive the source.
 std::shared_ptr<TemperatureSource> make_conduction_source(const Model& model, const FaceLayers& layers,
                                                           const ConductionSettings& settings);
 
