@@ -122,7 +122,9 @@ def main():
     alive = d["alive"] != 0
     u, v, r = d["u_m"], d["v_m"], d["radius_m"]
 
-    fig, ax = plt.subplots(figsize=(7, 6), constrained_layout=True)
+    # The figure follows the slab's shape (a thin plate's section is wide and low), 7 x 6 in at most.
+    aspect = np.ptp(v) / max(np.ptp(u), 1e-300) if len(u) > 1 else 1.0
+    fig, ax = plt.subplots(figsize=(7, min(6.0, max(3.0, 5.95 * aspect + 1.6))), constrained_layout=True)
     live = circles(ax, u[alive], v[alive], r[alive], cmap=FIELD_MAP, linewidths=0)
     live.set_array(value[alive])
     vmin = args.vmin if args.vmin is not None else (value[alive].min() if alive.any() else 0.0)

@@ -14,7 +14,7 @@ value at Bi -> infinity, s*(Bi) = 1 / (1.5 + 3.25 / Bi - 0.5 exp(-16 / Bi)) (Man
 
 The figure: (a) cracks and removed particles against the quench dT, (b) the deepest and the mean
 crack depth, (c) the cooled face seen from above at one quench (--map K; default: the largest dT
-of the sweep up to 300 K): every removal at its (x, y), coloured by its depth.
+of the sweep): every removal at its (x, y), coloured by its depth.
 
 Writes DIR/shock.csv and DIR/shock.png (or --out FILE.png|.pdf|.svg).
 Usage: plot_shock.py SWEEP_DIR --strength-run S [--map K] [--out FILE]
@@ -130,7 +130,7 @@ def main():
         records.append(rec)
         removals[rec["quench_K"]] = (points, face)
     records.sort(key=lambda rec: rec["quench_K"])
-    shown = a.map if a.map is not None else max([k for k in removals if k <= 300] or list(removals))
+    shown = a.map if a.map is not None else max(removals)
     if shown not in removals:
         fail(f"--map {shown:g}: no run of the sweep at that quench (have {sorted(removals)})")
     first = read_summary(os.path.join(a.sweep_dir, runs[0]["run_dir"]))

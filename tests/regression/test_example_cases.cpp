@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 std::set<fs::path> run_cases() {
   std::set<fs::path> cases;
   for (const auto& dir : fs::directory_iterator(fs::path(COBEAM_SOURCE_DIR) / "examples"))
-    for (const char* name : {"case.toml", "quick.toml", "paper_scale.toml"})
+    for (const char* name : {"case.toml", "quick.toml", "paper_scale.toml", "strength.toml"})
       if (fs::exists(dir.path() / name) && dir.path().filename() != "02_calibrate_silica")
         cases.insert(dir.path() / name);
   return cases;
@@ -31,7 +31,7 @@ std::set<fs::path> run_cases() {
 
 TEST(ExampleCases, EveryRunCaseReads) {
   const std::set<fs::path> cases = run_cases();
-  EXPECT_GE(cases.size(), 12u);  // 01, 03-06: a default each, four quick variants, three paper-scale
+  EXPECT_GE(cases.size(), 15u);  // 01, 03-07: a default each, five quick variants, three paper-scale, 07's strength
   for (const fs::path& path : cases) {
     try {
       const cobeam::io::RunCase rc = cobeam::io::read_run_case(path.string());
@@ -52,7 +52,7 @@ TEST(ExampleCases, QuickVariantsAreSmallAndCalibrateOnTheFly) {
     for (const auto& [name, material] : c["materials"].items())
       EXPECT_EQ(material["calibration"], "auto") << path << ": " << name;
   }
-  EXPECT_EQ(quick, 4);  // examples 03 to 06
+  EXPECT_EQ(quick, 5);  // examples 03 to 07
 }
 
 // The quick variant of example 06, calibration included (into a file of the test's own): the interface
