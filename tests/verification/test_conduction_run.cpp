@@ -16,6 +16,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "support/quench_case.hpp"
 #include "support/shell.hpp"
@@ -116,7 +117,7 @@ namespace fs = std::filesystem;
 
 // The quench of tests/support/quench_case.hpp, heated by a flux on y_max and held at +20 K on
 // z_min, with or without RDEF removals.
-std::string heat_case(bool removals) {
+std::string heat_case(bool removals, bool implicit = false) {
   std::string text = cobeam::test::quench_case() + R"([temperature.faces.y_max]
 type = "flux"
 flux = 2e7
@@ -127,6 +128,8 @@ temperature = 20.0
 series_every = 50
 )";
   if (removals) text += cobeam::test::quench_removals();
+  const std::string source = "source = \"conduction\"";
+  if (implicit) text.replace(text.find(source), source.size(), source + "\nintegration = \"implicit\"");
   return text;
 }
 
@@ -146,9 +149,12 @@ for r in rows:
 // with removed particles, to round-off (the bonds only exchange heat). The flux face takes in
 // exactly q A t (its area shared among its particles, none removed without damage), the
 // convective face gives heat to the cold fluid, the held face takes heat in to stay at +20 K.
+// Backward Euler (integration = "implicit") books the same way; its balance holds to the
+// conjugate gradients' tolerance (1e-13 of the right-hand side each step): 1e-10 of the heat moved.
 TEST(ConductionRun, HeatBooksCloseAndTheFluxFaceTakesInQAT) {
-  for (const bool removals : {false, true}) {
-    const auto [run, read] = run_and_read(fmt::format("cobeam_heat_books_{}", removals), heat_case(removals), kSeries);
+  for (const auto& [removals, implicit] : {std::pair{false, false}, std::pair{true, false}, std::pair{false, true}}) {
+    const auto [run, read] = run_and_read(fmt::format("cobeam_heat_books_{}_{}", removals, implicit),
+                                          heat_case(removals, implicit), kSeries);
     ASSERT_EQ(run.exit_code, 0) << run.output;
     ASSERT_EQ(read.exit_code, 0) << read.output;
     std::istringstream lines(read.output);
@@ -157,7 +163,8 @@ TEST(ConductionRun, HeatBooksCloseAndTheFluxFaceTakesInQAT) {
     while (lines >> t >> flux_face >> convective >> held >> total >> stored >> removed >> error >> removed_particles) {
       ++rows;
       // 1e-12 of the heat moved: the books are sums of the same products, in another order.
-      EXPECT_LE(std::abs(error), 1e-12 * total + 1e-300) << "t = " << t << (removals ? " (removals)" : "");
+      EXPECT_LE(std::abs(error), (implicit ? 1e-10 : 1e-12) * total + 1e-300)
+          << "t = " << t << (removals ? " (removals)" : "") << (implicit ? " (implicit)" : "");
       if (!removals) {
         // 1e-9: series.csv prints 10 significant digits (of the heat and of the time).
         EXPECT_NEAR(flux_face, 2e7 * 0.02 * 0.02 * t, 1e-9 * 2e7 * 0.02 * 0.02 * t + 1e-300) << t;
@@ -436,6 +443,23 @@ TEST(ConductionRun, InitialFieldOfAnUnknownMaterialIsAnError) {
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("temperature.initial_by_material.fiber"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("no material named 'fiber'"), std::string::npos) << run.output;
+}
+
+}  // namespace
+
+namespace {
+
+// A static run of a conducting field must say when its last increment is (the field never
+// settles); implicit_step belongs to integration = "implicit". Both are input errors, named.
+TEST(ConductionRun, StaticWithoutLoadTimeAndAnExplicitImplicitStepAreErrors) {
+  std::string text = "solver = \"static\"\n" + cobeam::test::quench_case();
+  const std::string source = "source = \"conduction\"";
+  text.replace(text.find(source), source.size(), source + "\nimplicit_step = 1e-3");
+  const auto [run, read] = run_and_read("cobeam_conduction_static_errors", text, "");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("static.load_time"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("implicit_step is the step of integration = \"implicit\""), std::string::npos)
+      << run.output;
 }
 
 }  // namespace

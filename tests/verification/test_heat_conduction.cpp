@@ -17,6 +17,7 @@
 #include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/geometry/face_layers.hpp"
 #include "cobeam/packing/bonding.hpp"
+#include "cobeam/thermal/backward_euler.hpp"
 #include "cobeam/thermal/conduction.hpp"
 #include "cobeam/thermal/steady_conduction.hpp"
 #include "cobeam/thermal/thermal_network.hpp"
@@ -154,6 +155,30 @@ TEST(HeatConduction, ChainModeDecaysAtTheExactDiscreteRate) {
     for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] += dt * q[static_cast<std::size_t>(k)] / C;
   }
   for (double t : T) EXPECT_LE(std::abs(t), 1.0);
+}
+
+// Backward Euler on the same chain: the mode is multiplied by 1 / (1 + h mu) per step, exactly,
+// at any step; at h = 50 stable steps the fastest mode, which forward Euler would amplify by
+// about 99 per step, decays too. Tolerance 1e-10: the conjugate gradients' 1e-13 of the
+// right-hand side, summed over the steps.
+TEST(HeatConduction, BackwardEulerChainModeDecaysAtItsExactRateAtAnyStep) {
+  const int n = 12;
+  const Model m = cubic_lattice(n, 1, 1, 1e-3);
+  ThermalNetwork net = build_thermal_network(m, {kAlumina});
+  const double G = net.conductance[0], C = net.capacity[0], h = 50 * stable_thermal_step(m, net);
+  const std::vector<std::uint8_t> free(n, 0);
+  const SurfaceExchange none{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  for (int wave : {1, n - 1}) {
+    std::vector<double> T(n);
+    for (int k = 0; k < n; ++k) T[static_cast<std::size_t>(k)] = std::cos(kPi * (k + 0.5) * wave / n);
+    const double mu = 2 * (1 - std::cos(kPi * wave / n)) * G / C;
+    const int steps = 20;
+    for (int s = 0; s < steps; ++s) (void)backward_euler_step(m, net, free, none, h, T);
+    const double amplitude = std::pow(1 / (1 + h * mu), steps);
+    for (int k = 0; k < n; ++k)
+      EXPECT_NEAR(T[static_cast<std::size_t>(k)], amplitude * std::cos(kPi * (k + 0.5) * wave / n), 1e-10)
+          << "mode " << wave << ", particle " << k;
+  }
 }
 
 // On a disordered sample the bond heat flows sum to zero (every watt leaving one particle enters

@@ -133,6 +133,22 @@ PlateRun run_plate(const fs::path& dir, const std::string& name, const std::stri
   return out;
 }
 
+void check_held_flat(const PlateRun& held) {
+  ASSERT_EQ(held.layers.size(), 6u);
+  EXPECT_NEAR(held.reaction_xx, held.mean_xx, 0.03 * held.mean_xx);
+  EXPECT_NEAR(held.reaction_yy, held.mean_yy, 0.03 * held.mean_yy);
+  std::vector<double> ratio;
+  for (const Layer& l : held.layers) {
+    ratio.push_back(0.5 * (l.xx / l.held_xx + l.yy / l.held_yy));
+    EXPECT_NEAR(l.zz, 0.0, 0.015) << "T " << l.temperature;
+  }
+  const double mean_ratio = std::accumulate(ratio.begin(), ratio.end(), 0.0) / static_cast<double>(ratio.size());
+  EXPECT_NEAR(mean_ratio, 1.0, 0.08);
+  for (std::size_t k = 0; k < ratio.size(); ++k)
+    EXPECT_NEAR(ratio[k], mean_ratio, 0.05 * mean_ratio) << "layer " << k << " at T " << held.layers[k].temperature;
+  EXPECT_GT(held.layers.back().held_xx, 0.8) << "the hot-to-cold difference reaches the last layer";
+}
+
 TEST(ThermoelasticPlate, FreeBendsWithoutStressAndHeldFlatCarriesMinusEAlphaTOverOneMinusNu) {
   const fs::path dir = fs::temp_directory_path() / "cobeam_thermoelastic_plate";
   fs::remove_all(dir);
@@ -163,20 +179,12 @@ TEST(ThermoelasticPlate, FreeBendsWithoutStressAndHeldFlatCarriesMinusEAlphaTOve
   std::string held_sets;
   for (const char* face : {"x_min", "x_max", "y_min", "y_max"})
     held_sets += fmt::format(" --set boundary.{}.type='\"symmetric\"'", face);
-  const PlateRun held = run_plate(dir, "held", held_sets);
-  ASSERT_EQ(held.layers.size(), 6u);
-  EXPECT_NEAR(held.reaction_xx, held.mean_xx, 0.03 * held.mean_xx);
-  EXPECT_NEAR(held.reaction_yy, held.mean_yy, 0.03 * held.mean_yy);
-  std::vector<double> ratio;
-  for (const Layer& l : held.layers) {
-    ratio.push_back(0.5 * (l.xx / l.held_xx + l.yy / l.held_yy));
-    EXPECT_NEAR(l.zz, 0.0, 0.015) << "T " << l.temperature;
-  }
-  const double mean_ratio = std::accumulate(ratio.begin(), ratio.end(), 0.0) / static_cast<double>(ratio.size());
-  EXPECT_NEAR(mean_ratio, 1.0, 0.08);
-  for (std::size_t k = 0; k < ratio.size(); ++k)
-    EXPECT_NEAR(ratio[k], mean_ratio, 0.05 * mean_ratio) << "layer " << k << " at T " << held.layers[k].temperature;
-  EXPECT_GT(held.layers.back().held_xx, 0.8) << "the hot-to-cold difference reaches the last layer";
+  check_held_flat(run_plate(dir, "held", held_sets));
+  // The same through the static solver, the field advanced by one backward-Euler step per
+  // increment (quasi-static coupling): five increments of 2 ms, each its equilibrium.
+  check_held_flat(run_plate(dir, "held_static",
+                            held_sets + " --set solver='\"static\"' --set static.increments=5 --set static.load_time=0.01"
+                                        " --set temperature.integration='\"implicit\"'"));
 }
 
 }  // namespace

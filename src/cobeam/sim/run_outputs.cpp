@@ -36,7 +36,7 @@ bool explicit_with_ledger(const RunSettings& s) {
 RunOutputs::RunOutputs(const fs::path& out, const RunSettings& s, const Model& model, bool resuming)
     : energy_ledger(explicit_with_ledger(s)), damage(explicit_with_damage(s)) {
   const OutputContext context{s,      model, out, energy_ledger, damage,
-                              s.solver == SolverKind::explicit_dynamics && s.heat_conduction, resuming};
+                              s.heat_conduction, resuming};
   for (const OutputWriterEntry& entry : output_writers())
     if (auto writer = entry.make(context)) {
       writers_.push_back(std::move(writer));

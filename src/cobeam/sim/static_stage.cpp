@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -33,9 +34,10 @@ void check_converged(const StaticResult& r, int increment, const StaticOptions& 
 
 // Observes the equilibrium just found and shows it to every writer: a static run writes each one.
 void write_state(const RunSettings& s, const Model& model, const RunBoundary& boundary, RunOutputs& outputs,
-                 std::int64_t increment, std::int64_t last, SolveOutcome& o) {
+                 const TemperatureSource& temperature, std::int64_t increment, std::int64_t last, SolveOutcome& o) {
   Observation observation;
   observation.elastic = o.elastic;
+  observation.heat = temperature.heat_ledger();
   observation.faces = o.faces = measure_faces(model.particles, boundary.layers);
   outputs.write(WriterState(model, boundary.constraints, increment, o.time, o.temperature_change, &observation,
                             s.stress_volume),
@@ -46,15 +48,19 @@ void write_state(const RunSettings& s, const Model& model, const RunBoundary& bo
 
 SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs) {
   const auto start = std::chrono::steady_clock::now();
-  const auto temperature = make_temperature_source(s);
+  const auto temperature = make_temperature_source(s, model, boundary.layers);
   const double end = s.static_solver.load_time.value_or(final_load_time(s, *temperature));
+  if (!std::isfinite(end))
+    throw UserError(fmt::format("static solver: the temperature source ({}) never settles: give static.load_time, "
+                                "the time (s) of the last increment",
+                                temperature->describe()));
   const int increments = s.static_solver.increments;
   log::info("solver: static, {} increment{} up to the loads at t = {:g} s", increments, increments > 1 ? "s" : "", end);
   SolveOutcome o;
   o.static_run.emplace().residual_tolerance = s.static_solver.options.residual_tolerance;
   temperature->apply(0.0, model.particles);
   o.temperature_change = model.particles.temperature.mean();
-  write_state(s, model, boundary, outputs, 0, increments, o);
+  write_state(s, model, boundary, outputs, *temperature, 0, increments, o);
   for (int k = 1; k <= increments; ++k) {
     o.time = end * k / increments;
     temperature->apply(o.time, model.particles);
@@ -64,7 +70,7 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
     o.elastic = total_bond_energy(model.bonds);
     gather_bond_loads(model.bonds, model.incidence, model.particles);
     boundary.constraints.record_reactions(model.particles);
-    write_state(s, model, boundary, outputs, k, increments, o);
+    write_state(s, model, boundary, outputs, *temperature, k, increments, o);
     log::info(
         "increment {}/{}: dT = {:g} K, {} Newton and {} CG iterations, residual {:.3g} (moments {:.3g}), "
         "{:.2f} s set-up, {:.2f} s solve",

@@ -16,7 +16,12 @@ std::shared_ptr<TemperatureSource> make_logged(const RunSettings& s, const Tempe
 
 }  // namespace
 
-std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s) { return make_logged(s, {}); }
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s, const Model& model,
+                                                           const FaceLayers& layers) {
+  TemperatureContext context;
+  context.model = &model, context.layers = &layers;
+  return make_logged(s, context);
+}
 
 std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& s, double dt, std::int64_t steps,
                                                            const Model& model, const FaceLayers& layers) {

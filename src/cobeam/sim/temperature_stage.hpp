@@ -9,8 +9,10 @@
 
 namespace cobeam {
 
-/// The static solver's source (a history of the time; no model needed). Logs it.
-std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings);
+/// The static solver's source: the model and its face layers for a source that conducts (its
+/// field then advances from one increment's load time to the next). Logs it.
+std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings, const Model& model,
+                                                           const FaceLayers& layers);
 /// An explicit run's: `dt` (s) and `steps` its time step and step count, the model and its face
 /// layers for a source that conducts. Logs it.
 std::shared_ptr<TemperatureSource> make_temperature_source(const RunSettings& settings, double dt, std::int64_t steps,

@@ -13,6 +13,7 @@
 #include "cobeam/core/case_values.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/core/parallel.hpp"
+#include "cobeam/thermal/backward_euler.hpp"
 #include "cobeam/thermal/conduction.hpp"
 #include "cobeam/thermal/conduction_source.hpp"
 #include "cobeam/thermal/temperature_sources.hpp"
@@ -99,7 +100,8 @@ class ConductionSource final : public TemperatureSource {
         counted_(model.particles.alive),
         initial_(temperature_),
         start_(describe_start(s)) {
-    step_ = stable_step();
+    step_ = s.implicit ? s.implicit_step.value_or(std::numeric_limits<double>::infinity()) : stable_step();
+    implicit_ = s.implicit;
     hold(0.0);
     ledger_.stored = stored_heat();
   }
@@ -107,9 +109,11 @@ class ConductionSource final : public TemperatureSource {
   void apply(double time, Particles& particles) override {
     if (time > time_) {
       const double span = time - time_;
-      const auto substeps = static_cast<std::int64_t>(std::ceil(span / step_));
-      for (std::int64_t k = 1; k <= substeps; ++k)
-        advance(span / static_cast<double>(substeps), k == substeps ? time : time_ + span * k / substeps);
+      const auto substeps = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(span / step_)));
+      for (std::int64_t k = 1; k <= substeps; ++k) {
+        const double h = span / static_cast<double>(substeps), to = k == substeps ? time : time_ + span * k / substeps;
+        implicit_ ? advance_implicit(h, to) : advance(h, to);
+      }
       time_ = time;
     }
     particles.temperature.assign_per_particle(temperature_);
@@ -119,7 +123,10 @@ class ConductionSource final : public TemperatureSource {
     std::string faces;
     for (int f = 0; f < 6; ++f)
       if (faces_[f]->describe() != "insulated") faces += fmt::format("; {} {}", face_names[f], faces_[f]->describe());
-    return fmt::format("heat conduction from {}, stable step {:.4g} s{}", start_, step_,
+    const std::string scheme = !implicit_ ? fmt::format("explicit, stable step {:.4g} s", step_)
+                               : std::isfinite(step_) ? fmt::format("implicit, step {:.4g} s", step_)
+                                                      : std::string("implicit, one step per load time");
+    return fmt::format("heat conduction from {}, {}{}", start_, scheme,
                        faces.empty() ? "; every face insulated" : faces);
   }
   void save(ArchiveWriter& out) const override {
@@ -170,6 +177,45 @@ class ConductionSource final : public TemperatureSource {
     ledger_.stored = stored_heat();
   }
 
+  // One backward-Euler step of length h to the time `to`. The held particles take the new
+  // time's values first; a held particle's face is booked the heat its change took beyond what
+  // its bonds and the other faces brought it, so the books close to the solver's tolerance.
+  void advance_implicit(double h, double to) {
+    count_removals();
+    const std::size_t n = temperature_.size();
+    const std::vector<double> old = temperature_;
+    std::vector<int> held_face(n, -1);
+    for (int f = 0; f < 6; ++f)
+      if (const auto value = faces_[f]->held_temperature(to))
+        for (std::uint32_t p : shares_.members[f])
+          if (model_.particles.alive[p]) temperature_[p] = *value, held_face[p] = f;
+    std::vector<std::uint8_t> held(n, 0);
+    for (std::size_t p = 0; p < n; ++p) held[p] = held_face[p] >= 0;
+    SurfaceExchange exchange{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    for (int f = 0; f < 6; ++f)
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
+        const std::uint32_t p = shares_.members[f][k];
+        exchange.gain[p] += faces_[f]->heat_in(to, 0.0, shares_.area[f][k]);
+        exchange.loss[p] += faces_[f]->surface_conductance() * shares_.area[f][k];
+      }
+    backward_euler_step(model_, network_, held, exchange, h, temperature_);
+
+    std::vector<double> surface(n, 0.0);  // W per particle from the flux and convection faces
+    for (int f = 0; f < 6; ++f)
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
+        const std::uint32_t p = shares_.members[f][k];
+        if (!model_.particles.alive[p]) continue;
+        const double q = faces_[f]->heat_in(to, temperature_[p], shares_.area[f][k]);
+        surface[p] += q;
+        ledger_.face_heat[f] += h * q;
+      }
+    bond_heat_flow(model_, network_, temperature_, heat_);
+    for (std::size_t p = 0; p < n; ++p)
+      if (held_face[p] >= 0)
+        ledger_.face_heat[held_face[p]] += network_.capacity[p] * (temperature_[p] - old[p]) - h * (heat_[p] + surface[p]);
+    ledger_.stored = stored_heat();
+  }
+
   // The held faces' present particles at their temperature at time t; the heat that takes is
   // the face's.
   void hold(double t) {
@@ -205,7 +251,8 @@ class ConductionSource final : public TemperatureSource {
   FaceShares shares_;
   std::vector<double> temperature_, heat_;  // K per particle; W per particle (scratch)
   std::vector<std::uint8_t> counted_;       // the particles whose heat the ledger still stores
-  double step_ = 0, time_ = 0;              // s
+  double step_ = 0, time_ = 0;              // s: the sub-step (explicit: the stable one), the field's time
+  bool implicit_ = false;
   std::vector<double> initial_;             // K per particle: the field at t = 0, the stored heat's zero
   std::string start_;                       // the initial field, for describe()
   HeatLedger ledger_;
@@ -218,6 +265,15 @@ void declare_keys(Schema& s, const std::string& t) {
              "initial")
             .optional()
             .range(-1e4, 1e4));
+  s.add(choice(t + ".integration", {"explicit", "implicit"},
+               "Conduction: forward Euler at its stable step (explicit), or backward Euler (implicit; conjugate "
+               "gradients), stable at any step")
+            .default_value("explicit"));
+  s.add(real(t + ".implicit_step", "s",
+             "Conduction, implicit: the step; absent: one step from each load time to the next (a static "
+             "increment, an explicit step)")
+            .optional()
+            .positive());
   s.add(real(t + ".interface_conductance", "W/(m^2 K)",
              "Conduction: a Kapitza conductance on the bonds between two phases (absent: perfect contact)")
             .optional()
@@ -242,9 +298,17 @@ TemperatureSourceMaker read_keys(const Config& c, const std::string& t, Problems
   s.density_scale = c.real("dynamics.density_scale");
   for (int f = 0; f < 6; ++f)
     s.faces[f] = thermal_face_conditions().read(c, t + ".faces." + std::string(face_names[f]), problems);
-  if (c.string("solver") == "static")
-    problems.add(c.where(t + ".source"), t + ".source",
-                 "heat conduction needs solver = \"explicit\" (the field evolves with the explicit steps)");
+  if (c.string("solver") == "static" && c.is_auto("static.load_time"))
+    problems.add(c.where(t + ".source"), "static.load_time",
+                 "a conducting field never settles: the static solver needs static.load_time, the time (s) of its "
+                 "last increment");
+  s.implicit = c.string(t + ".integration") == "implicit";
+  if (c.has(t + ".implicit_step")) {
+    s.implicit_step = c.real(t + ".implicit_step");
+    if (!s.implicit)
+      problems.add(c.where(t + ".implicit_step"), t + ".implicit_step",
+                   "implicit_step is the step of integration = \"implicit\" (explicit takes its stable step)");
+  }
   return [s](const TemperatureContext& context) -> std::shared_ptr<TemperatureSource> {
     COBEAM_VERIFY(context.model != nullptr && context.layers != nullptr, "conduction needs the model");
     return make_conduction_source(*context.model, *context.layers, s);

@@ -20,6 +20,10 @@ struct ConductionSettings {
   std::optional<double> interface_conductance;  // W/(m^2 K)
   double density_scale = 1;                    // divided out of the capacities
   std::array<ThermalFacePtr, 6> faces;          // face_names order; empty: insulated
+  // Backward Euler instead of forward Euler: in steps of implicit_step (s), or, without it, one
+  // step from each call's time to the next (a static run: one per increment).
+  bool implicit = false;
+  std::optional<double> implicit_step;
 };
 
 /// Builds the network of `model` (whose materials must have conductivity_micro and specific_heat)

@@ -17,8 +17,8 @@ namespace cobeam {
 struct TemperatureContext {
   double dt = 0;           // s, explicit runs; 0 for the static solver
   std::int64_t steps = 0;  // explicit runs: the steps the run will make
-  // Explicit runs: the model and its face layers (a conducting source builds its network on them;
-  // both outlive the source).
+  // The model and its face layers (a conducting source builds its network on them; both outlive
+  // the source).
   const Model* model = nullptr;
   const FaceLayers* layers = nullptr;
 };
