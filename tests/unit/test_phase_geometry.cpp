@@ -114,4 +114,37 @@ TEST(PhaseGeometry, AssignsPhasesAndRefusesOverlaps) {
   }
 }
 
+// The chord of a line through each shape, from the shape's equation solved by hand.
+TEST(PhaseGeometry, ChordsOfLinesThroughEachShape) {
+  auto expect_chord = [](const Shape& shape, const Vec3& a, const Vec3& b, double in, double out) {
+    const auto c = shape.chord(a, b);
+    ASSERT_TRUE(c.has_value());
+    EXPECT_NEAR(c->first, in, 1e-15);
+    EXPECT_NEAR(c->second, out, 1e-15);
+  };
+  // Across a cylinder of radius 0.25 about (y, z) = (0.5, 0.5): y = 4t - 1.5 from 0.25 to 0.75.
+  const Shape cyl = cylinder_x(0.5, 0.5, 0.25);
+  expect_chord(cyl, Vec3(0.7, -1.5, 0.5), Vec3(0.7, 2.5, 0.5), 0.4375, 0.5625);
+  EXPECT_FALSE(cyl.chord(Vec3(0, -1, 0.8), Vec3(0, 2, 0.8)).has_value());  // passes 0.3 from the axis
+  const auto along = cyl.chord(Vec3(0, 0.5, 0.6), Vec3(1, 0.5, 0.6));      // parallel, inside
+  ASSERT_TRUE(along.has_value());
+  EXPECT_TRUE(std::isinf(along->first) && std::isinf(along->second));
+  EXPECT_FALSE(cyl.chord(Vec3(0, 0.5, 0.9), Vec3(1, 0.5, 0.9)).has_value());  // parallel, outside
+  // A sphere of radius 0.5 at the origin, a line along x from -2 to 2, and one offset by 0.3:
+  // x^2 + 0.09 = 0.25 at x = +-0.4.
+  Shape ball;
+  ball.kind = ShapeKind::sphere;
+  ball.radius = 0.5;
+  expect_chord(ball, Vec3(-2, 0, 0), Vec3(2, 0, 0), 0.375, 0.625);
+  expect_chord(ball, Vec3(-2, 0.3, 0), Vec3(2, 0.3, 0), 0.4, 0.6);
+  EXPECT_FALSE(ball.chord(Vec3(-2, 0.6, 0), Vec3(2, 0.6, 0)).has_value());
+  // The unit box: x = 4t - 1 in [0, 1]; a line outside it in y; a diagonal entering at a corner.
+  Shape box;
+  box.kind = ShapeKind::box;
+  box.box = unit_box();
+  expect_chord(box, Vec3(-1, 0.5, 0.5), Vec3(3, 0.5, 0.5), 0.25, 0.5);
+  EXPECT_FALSE(box.chord(Vec3(-1, 1.5, 0.5), Vec3(3, 1.5, 0.5)).has_value());
+  expect_chord(box, Vec3(-1, -1, -1), Vec3(2, 2, 2), 1.0 / 3, 2.0 / 3);
+}
+
 }  // namespace

@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "cobeam/measure/probes.hpp"
 #include "cobeam/packing/bonding.hpp"
+#include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/physics/bond_geometry.hpp"
 
 namespace {
@@ -25,19 +27,24 @@ Material material(const char* name, double e, double r, double nu, double cte) {
   return m;
 }
 
-// Two touching spheres of radii 1 mm (phase 0) and 2 mm (phase 1).
-Bonds mixed_bond(MixingRules rules) {
+// Two touching spheres of radii 1 mm and 2 mm, of phases `phases` (materials a and b below).
+Bonds pair_bond(const ModelBuildOptions& options, std::vector<std::uint8_t> phases = {0, 1}) {
   Packing p;
   p.box.lo = Vec3::Constant(-0.01);
   p.box.hi = Vec3::Constant(0.01);
   p.centre = {Vec3::Zero(), Vec3(3e-3, 0, 0)};
   p.radius = {1e-3, 2e-3};
-  ModelBuildOptions o;
+  ModelBuildOptions o = options;
   o.gap_tolerance = 1e-9;
+  return build_model(p, {material("a", 100e9, 0.6, 0.2, 1e-5), material("b", 300e9, 0.4, 0.3, 4e-5)}, phases, o)
+      .bonds;
+}
+
+// The pair with sphere 1 of phase 1.
+Bonds mixed_bond(MixingRules rules) {
+  ModelBuildOptions o;
   o.mixing = rules;
-  const Model m =
-      build_model(p, {material("a", 100e9, 0.6, 0.2, 1e-5), material("b", 300e9, 0.4, 0.3, 4e-5)}, {0, 1}, o);
-  return m.bonds;
+  return pair_bond(o);
 }
 
 TEST(PhaseMixing, HarmonicStiffnessAndSeriesCteByDefault) {
@@ -79,6 +86,36 @@ TEST(PhaseMixing, EachHalfOfABondCarriesItsOwnPartOfTheCte) {
   const double halves = l0 * (1e-3 * 1e-5 * 30.0 + 2e-3 * 4e-5 * -10.0) / 3e-3;
   // free - L0 loses the digits of L0 against a growth of 1e-4 L0: about 1e-12 relative round-off.
   EXPECT_NEAR(free_length(l0, b.cte[0], b.cte_end_i[0], 30.0, -10.0) - l0, halves, 1e-11 * std::abs(halves));
+}
+
+// The geometric rules on the 1 mm / 2 mm pair, with phase 1 a sphere of radius 1.8 mm about the
+// second centre: the segment (0 to 3 mm) is 0.4 in phase 0 and 0.6 in phase 1, and end i's part
+// (0 to 1 mm, its radius) all in phase 0. Written out: alpha = 0.4 alpha_a + 0.6 alpha_b, end i
+// 1/3 alpha_a; 1/E = 0.4/E_a + 0.6/E_b; nu_mu and r_mu the length-weighted means.
+TEST(PhaseMixing, GeometricRulesWeightBySegmentLengthInEachPhase) {
+  Inclusion ball;
+  ball.phase = 1;
+  ball.shape.kind = ShapeKind::sphere;
+  ball.shape.centre = Vec3(3e-3, 0, 0);
+  ball.shape.radius = 1.8e-3;
+  ModelBuildOptions o;
+  o.mixing = {StiffnessMixing::geometric, CteMixing::geometric};
+  o.inclusions = {ball};
+  const Bonds b = pair_bond(o);
+  ASSERT_EQ(b.size(), 1u);
+  EXPECT_NEAR(b.cte[0], 0.4 * 1e-5 + 0.6 * 4e-5, 1e-20);
+  EXPECT_NEAR(b.cte_end_i[0], 1e-5 / 3, 1e-20);
+  const double e = 1 / (0.4 / 100e9 + 0.6 / 300e9), nu = 0.4 * 0.2 + 0.6 * 0.3;
+  const double a = (0.4 * 0.6 + 0.6 * 0.4) * 1.5e-3;
+  EXPECT_NEAR(b.section_radius[0], a, 1e-18);
+  EXPECT_NEAR(b.axial_stiffness[0], e * pi * a * a / 3e-3, 1e-12 * b.axial_stiffness[0]);
+  EXPECT_NEAR(b.torsion_stiffness[0], 2 * e / (2 * (1 + nu)) * 0.25 * pi * std::pow(a, 4) / 3e-3,
+              1e-12 * b.torsion_stiffness[0]);
+  // A bond that no surface cuts keeps its material's values exactly.
+  o.inclusions[0].shape.centre = Vec3(0, 0, 0.009);
+  const Bonds far = pair_bond(o, {0, 0});
+  EXPECT_EQ(far.cte[0], 1e-5);
+  EXPECT_EQ(far.section_radius[0], 0.6 * 1.5e-3);
 }
 
 TEST(Probes, VolumeWeightedAverageCountAndSpread) {

@@ -77,13 +77,15 @@ void add_bonding_and_phase_keys(Schema& s) {
   s.add(string("phases.default",
                "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)")
             .required());
-  s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix"},
+  s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix", "geometric"},
                "Bonds between two phases: E_mu harmonic mean (series half-beams) or arithmetic mean, with r_mu and "
-               "nu_mu averaged; or all three from the matrix (docs/theory/composite.md)")
+               "nu_mu averaged; or all three from the matrix; geometric: every bond that an inclusion's surface "
+               "cuts, by the lengths of its segment in each phase (docs/theory/composite.md)")
             .default_value("harmonic"));
-  s.add(choice("phases.mixing.cte", {"series", "arithmetic", "matrix"},
+  s.add(choice("phases.mixing.cte", {"series", "arithmetic", "matrix", "geometric"},
                "Bonds between two phases: alpha = (R_i alpha_i + R_j alpha_j)/(R_i + R_j) (series), the arithmetic "
-               "mean, or the matrix's")
+               "mean, or the matrix's; geometric: every bond that an inclusion's surface cuts, alpha weighted by "
+               "the lengths of its segment in each phase")
             .default_value("series"));
   s.add(table("phases.inclusions",
               "Inclusions, one [[phases.inclusions]] table each; a particle whose centre is "
@@ -411,10 +413,13 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
   s.mixing.stiffness = choose<StiffnessMixing>(c, "phases.mixing.stiffness",
                                                {{"harmonic", StiffnessMixing::harmonic},
                                                 {"arithmetic", StiffnessMixing::arithmetic},
-                                                {"matrix", StiffnessMixing::matrix}});
-  s.mixing.cte = choose<CteMixing>(
-      c, "phases.mixing.cte",
-      {{"series", CteMixing::series}, {"arithmetic", CteMixing::arithmetic}, {"matrix", CteMixing::matrix}});
+                                                {"matrix", StiffnessMixing::matrix},
+                                                {"geometric", StiffnessMixing::geometric}});
+  s.mixing.cte = choose<CteMixing>(c, "phases.mixing.cte",
+                                   {{"series", CteMixing::series},
+                                    {"arithmetic", CteMixing::arithmetic},
+                                    {"matrix", CteMixing::matrix},
+                                    {"geometric", CteMixing::geometric}});
 }
 
 RunSettings translate(const Config& c) {

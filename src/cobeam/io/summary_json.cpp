@@ -227,8 +227,12 @@ json materials_json(const std::vector<Material>& materials) {
 json mixing_json(const MixingRules& m) {
   const char* stiffness = m.stiffness == StiffnessMixing::harmonic     ? "harmonic"
                           : m.stiffness == StiffnessMixing::arithmetic ? "arithmetic"
-                                                                       : "matrix";
-  const char* cte = m.cte == CteMixing::series ? "series" : m.cte == CteMixing::arithmetic ? "arithmetic" : "matrix";
+                          : m.stiffness == StiffnessMixing::matrix     ? "matrix"
+                                                                       : "geometric";
+  const char* cte = m.cte == CteMixing::series       ? "series"
+                    : m.cte == CteMixing::arithmetic ? "arithmetic"
+                    : m.cte == CteMixing::matrix     ? "matrix"
+                                                     : "geometric";
   return {{"stiffness", stiffness}, {"cte", cte}};
 }
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 
 #include "cobeam/core/error.hpp"
 #include "cobeam/packing/cell_list.hpp"
 #include "cobeam/packing/locality_order.hpp"
 #include "cobeam/packing/packing_stats.hpp"
+#include "cobeam/packing/segment_phases.hpp"
 #include "cobeam/physics/beam_bond.hpp"
 
 namespace cobeam {
@@ -23,11 +25,40 @@ namespace {
 struct BondMaterial {
   double youngs_modulus, shear_modulus, radius_ratio, cte, cte_end_i;
 };
+// The geometric rules: each phase's share w of the segment (segment_phases) weights its CTE
+// (free lengths add: alpha = sum w alpha), its compliance (springs in series: 1/E = sum w / E),
+// nu_mu and r_mu (length-weighted means).
+void mix_geometric(const std::vector<Material>& materials, const MixingRules& rules, const SegmentPhases& seg,
+                   BondMaterial& m) {
+  if (rules.stiffness == StiffnessMixing::geometric) {
+    double compliance = 0, nu = 0, ratio = 0;
+    for (std::size_t ph = 0; ph < materials.size(); ++ph) {
+      if (seg.whole[ph] == 0) continue;
+      compliance += seg.whole[ph] / materials[ph].youngs_modulus_micro;
+      nu += seg.whole[ph] * materials[ph].poisson_ratio_micro;
+      ratio += seg.whole[ph] * materials[ph].radius_ratio;
+    }
+    m.youngs_modulus = 1.0 / compliance;
+    m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + nu));
+    m.radius_ratio = ratio;
+  }
+  if (rules.cte == CteMixing::geometric) {
+    m.cte = m.cte_end_i = 0;
+    for (std::size_t ph = 0; ph < materials.size(); ++ph) {
+      m.cte += seg.whole[ph] * materials[ph].cte;
+      m.cte_end_i += seg.end_i[ph] * materials[ph].cte;
+    }
+  }
+}
+
+// `seg`: the segment's shares, when a rule is geometric (else null).
 BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rules, std::uint8_t phase_a,
-                 std::uint8_t phase_b, double ra, double rb) {
+                 std::uint8_t phase_b, double ra, double rb, const SegmentPhases* seg) {
   const Material& a = materials[phase_a];
   const Material& b = materials[phase_b];
-  if (phase_a == phase_b)
+  // A segment all in one material takes its values, whatever the rule.
+  const bool one_material = phase_a == phase_b && (!seg || seg->whole[phase_a] == 1.0);
+  if (one_material)
     return {a.youngs_modulus_micro, a.shear_modulus_micro(), a.radius_ratio, a.cte, ra * a.cte / (ra + rb)};
   const Material& matrix = materials[0];
   BondMaterial m{};
@@ -38,7 +69,8 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
       m.radius_ratio = matrix.radius_ratio;
       break;
     case StiffnessMixing::harmonic:
-    case StiffnessMixing::arithmetic: {
+    case StiffnessMixing::arithmetic:
+    case StiffnessMixing::geometric: {  // geometric: replaced below
       const double ea = a.youngs_modulus_micro, eb = b.youngs_modulus_micro;
       m.youngs_modulus = rules.stiffness == StiffnessMixing::harmonic ? 2.0 * ea * eb / (ea + eb) : 0.5 * (ea + eb);
       m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + 0.5 * (a.poisson_ratio_micro + b.poisson_ratio_micro)));
@@ -59,8 +91,15 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
       m.cte = matrix.cte;
       m.cte_end_i = ra * matrix.cte / (ra + rb);
       break;
+    case CteMixing::geometric:
+      break;
   }
+  if (seg) mix_geometric(materials, rules, *seg, m);
   return m;
+}
+
+bool geometric(const MixingRules& rules) {
+  return rules.stiffness == StiffnessMixing::geometric || rules.cte == CteMixing::geometric;
 }
 
 }  // namespace
@@ -149,7 +188,12 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     const double length = d.norm();
     COBEAM_VERIFY(length > 0, "particles " << kept[i] << " and " << kept[j] << " of the packing coincide");
     const Vec3 n0 = d / length;
-    const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j]);
+    std::optional<SegmentPhases> seg;
+    if (geometric(options.mixing))
+      seg = segment_phases(options.inclusions, materials.size(), p.position[i], p.position[j],
+                           p.radius[i] / (p.radius[i] + p.radius[j]));
+    const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j],
+                                seg ? &*seg : nullptr);
     const double a = bm.radius_ratio * 0.5 * (p.radius[i] + p.radius[j]);
     const BeamStiffness k = beam_stiffness(bm.youngs_modulus, bm.shear_modulus, a, length);
     b.i.push_back(i);

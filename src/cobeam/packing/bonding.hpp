@@ -8,6 +8,7 @@
 
 #include "cobeam/model/model.hpp"
 #include "cobeam/packing/packing.hpp"
+#include "cobeam/packing/phase_geometry.hpp"
 
 namespace cobeam {
 
@@ -16,8 +17,8 @@ namespace cobeam {
 /// the matrix's (phase 0) values; r_mu and nu_mu are averaged arithmetically except under `matrix`,
 /// which takes all three from phase 0. CTE: series (radius-weighted, exact for the free length of
 /// two half-beams), arithmetic mean, or the matrix's.
-enum class StiffnessMixing { harmonic, arithmetic, matrix };
-enum class CteMixing { series, arithmetic, matrix };
+enum class StiffnessMixing { harmonic, arithmetic, matrix, geometric };
+enum class CteMixing { series, arithmetic, matrix, geometric };
 struct MixingRules {
   StiffnessMixing stiffness = StiffnessMixing::harmonic;
   CteMixing cte = CteMixing::series;
@@ -37,6 +38,8 @@ struct ModelBuildOptions {
   // packing particle k.
   bool locality_order = false;
   MixingRules mixing;  // bonds between two phases
+  // The shapes the geometric rules cut each bond's segment with (phases.mixing.* = "geometric").
+  std::vector<Inclusion> inclusions;
 };
 
 /// How a case chooses its bonds: a gap tolerance in mean diameters, or a target mean coordination

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -25,6 +26,49 @@ bool Shape::contains(const Vec3& x) const {
       return (x.array() >= box.lo.array()).all() && (x.array() <= box.hi.array()).all();
   }
   return false;
+}
+
+namespace {
+
+// Where |w + t d|^2 <= r^2 along the line (w the start relative to the centre, both reduced to
+// what the shape measures): the roots of a quadratic; a line with d = 0 is all in or all out.
+std::optional<std::pair<double, double>> quadratic_chord(const Vec3& w, const Vec3& d, double r) {
+  const double a = d.squaredNorm(), b = w.dot(d), c = w.squaredNorm() - r * r;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (a == 0) return c <= 0 ? std::optional(std::pair(-inf, inf)) : std::nullopt;
+  const double disc = b * b - a * c;
+  if (disc < 0) return std::nullopt;
+  const double root = std::sqrt(disc);
+  return std::pair((-b - root) / a, (-b + root) / a);
+}
+
+}  // namespace
+
+std::optional<std::pair<double, double>> Shape::chord(const Vec3& a, const Vec3& b) const {
+  const Vec3 d = b - a;
+  switch (kind) {
+    case ShapeKind::sphere:
+      return quadratic_chord(a - centre, d, radius);
+    case ShapeKind::cylinder: {
+      const Vec3 w = a - centre;
+      return quadratic_chord(w - w.dot(axis) * axis, d - d.dot(axis) * axis, radius);
+    }
+    case ShapeKind::box: {
+      double in = -std::numeric_limits<double>::infinity(), out = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        if (d[k] == 0) {
+          if (a[k] < box.lo[k] || a[k] > box.hi[k]) return std::nullopt;
+          continue;
+        }
+        const double t1 = (box.lo[k] - a[k]) / d[k], t2 = (box.hi[k] - a[k]) / d[k];
+        in = std::max(in, std::min(t1, t2));
+        out = std::min(out, std::max(t1, t2));
+      }
+      if (in > out) return std::nullopt;
+      return std::pair(in, out);
+    }
+  }
+  return std::nullopt;
 }
 
 int Shape::aligned_axis() const {

@@ -4,6 +4,8 @@
 // direction, a radius), a sphere, or an axis-aligned box. Inclusions must not overlap: a particle
 // inside two of them is an input error, never a silent choice.
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,9 @@ struct Shape {
   Box box;                        // box: lo, hi, m
 
   bool contains(const Vec3& x) const;
+  /// The interval [t_in, t_out] of the line a + t (b - a) inside the shape (closed, convex: one
+  /// interval), not clipped to [0, 1]; empty when the line misses it. b != a.
+  std::optional<std::pair<double, double>> chord(const Vec3& a, const Vec3& b) const;
   /// Index 0-2 of the box axis the cylinder's axis is parallel to (within 1e-12), or -1.
   int aligned_axis() const;
 };

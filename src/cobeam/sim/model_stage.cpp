@@ -66,6 +66,7 @@ RunModel build_run_model(const RunSettings& s) {
   r.packing = make_packing(s.packing);
   r.build = model_build_options(r.packing, s.bonding, s.correct_density_for_packing_fraction, s.density_scale);
   r.build.mixing = s.mixing;
+  r.build.inclusions = s.inclusions;
   r.model = build_model(r.packing, s.materials, assign_phases(r.packing, s.inclusions), r.build);
   r.phases = phase_report(r.model, s);
   r.stats = bonding_stats(r.model);
