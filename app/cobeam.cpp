@@ -25,6 +25,7 @@
 #include "cobeam/packing/packing_binary.hpp"
 #include "cobeam/packing/packing_source.hpp"
 #include "cobeam/packing/packing_stats.hpp"
+#include "cobeam/fem/fem_run.hpp"
 #include "cobeam/sim/calibration_run.hpp"
 #include "cobeam/sim/simulation.hpp"
 #include "cobeam/sim/sweep.hpp"
@@ -179,6 +180,43 @@ int calibrate_command(const RunArgs& a) {
     }
   }
   fmt::print("calibration written to {}/calibration.json\n", a.out);
+  return 0;
+}
+
+// `cobeam fem`: the case's continuum twin through gmsh and CalculiX; with --compare, the DEM run's
+// values beside it (the probes then averaged over the DEM run's own radii).
+int fem_command(const RunArgs& a, cobeam::fem::Options o, const std::string& compare) {
+  apply_common_options(a);
+  const cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, a.overrides);
+  nlohmann::json dem;
+  if (!compare.empty()) {
+    std::ifstream in(std::filesystem::path(compare) / "summary.json");
+    if (!in) throw cobeam::UserError(fmt::format("--compare {}: no summary.json there (a finished run folder)", compare));
+    dem = nlohmann::json::parse(in);
+    if (o.probe_diameter == 0) o.probe_diameter = 2 * dem["mean_radius"].get<double>();
+  }
+  nlohmann::json j = cobeam::fem::run(rc.settings, rc.config.resolved(), o, a.out);
+  fmt::print("fem: {} elements; CTE (1/K) x = {:.6g}, y = {:.6g}, z = {:.6g}\n", j["mesh"]["elements"].get<long>(),
+             j["cte"]["x"].get<double>(), j["cte"]["y"].get<double>(), j["cte"]["z"].get<double>());
+  if (!dem.is_null()) {
+    auto row = [&](const std::string& label, const nlohmann::json::json_pointer& at) {
+      if (!j.contains(at) || !dem.contains(at) || j[at].is_null() || dem[at].is_null()) return;
+      const double f = j[at].get<double>(), d = dem[at].get<double>();
+      fmt::print("  {:<28} DEM {:>12.6g}   FEM {:>12.6g}   DEM/FEM - 1 = {:+.2f} %\n", label, d, f, 100 * (d / f - 1));
+      j["compare"][label] = {{"dem", d}, {"fem", f}, {"relative", d / f - 1}};
+    };
+    for (const char* axis : {"x", "y", "z"}) row(fmt::format("cte_{}", axis), nlohmann::json::json_pointer(fmt::format("/cte/{}", axis)));
+    row("cte_axial_relative", "/cte_axial_relative"_json_pointer);
+    row("cte_transverse_relative", "/cte_transverse_relative"_json_pointer);
+    std::vector<std::string> probes;
+    if (j.contains("probes"))
+      for (auto it = j["probes"].begin(); it != j["probes"].end(); ++it) probes.push_back(it.key());
+    for (const std::string& name : probes)
+      row("probe " + name + " trace", nlohmann::json::json_pointer("/probes/" + name + "/trace"));
+    j["compare_run"] = compare;
+    cobeam::write_json_atomically(std::filesystem::path(a.out) / "summary.json", j);
+  }
+  fmt::print("results in {}/ (summary.json; the mesh, deck and CalculiX files)\n", a.out);
   return 0;
 }
 
@@ -345,6 +383,23 @@ int main(int argc, char** argv) {
       app.add_subcommand("tensile", "Measure E and nu of the case's material (micro parameters given) along x, y, z");
   add_case_options(ten_cmd, ten, "Output folder (created): tensile.json");
 
+  RunArgs fem;
+  cobeam::fem::Options fem_options;
+  std::string fem_compare;
+  CLI::App* fem_cmd = app.add_subcommand(
+      "fem", "Solve the case's continuum twin (macro E, nu, alpha; free and symmetric faces) with gmsh and CalculiX");
+  add_case_options(fem_cmd, fem, "Output folder (created): summary.json, model.geo, mesh.inp, job.inp, job.dat");
+  fem_cmd->add_option("--mesh-size", fem_options.mesh_size, "Largest node spacing, m (default: shortest box edge / 20)")
+      ->check(finite_number(0.0, false));
+  fem_cmd->add_option("--order", fem_options.order, "Element order: 1 (C3D4) or 2 (C3D10)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({1, 2}));
+  fem_cmd->add_option("--probe-diameter", fem_options.probe_diameter,
+                      "Mean particle diameter the probes' radii count in, m (default: the compared run's, or "
+                      "estimated from the packing keys)")
+      ->check(finite_number(0.0, false));
+  fem_cmd->add_option("--compare", fem_compare, "A DEM run folder of the same case: its values beside the FE ones");
+
   RunArgs pack;
   std::string pack_file;
   CLI::App* pack_cmd = app.add_subcommand("pack", "Make the case's packing and write it as a packing file");
@@ -383,6 +438,7 @@ int main(int argc, char** argv) {
     if (*cal_cmd) return calibrate_command(cal);
     if (*ten_cmd) return tensile_command(ten);
     if (*pack_cmd) return pack_command(pack, pack_file);
+    if (*fem_cmd) return fem_command(fem, fem_options, fem_compare);
     if (*info_cmd) {
       if (info_coordination > 0) info_bonding.coordination = info_coordination;
       return info_command(info_file, info_bonding);

@@ -1,0 +1,159 @@
+#include "cobeam/fem/fem_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "cobeam/core/atomic_file.hpp"
+#include "cobeam/core/error.hpp"
+#include "cobeam/core/log.hpp"
+#include "cobeam/fem/fem_case.hpp"
+#include "cobeam/fem/fem_files.hpp"
+
+namespace cobeam::fem {
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace {
+
+// Runs `command` in `dir`, its output to `log`; a missing program or a failure is a UserError.
+void run_tool(const std::string& program, const std::string& command, const fs::path& dir, const std::string& log) {
+  if (std::system(fmt::format("command -v {} > /dev/null 2>&1", program).c_str()) != 0)
+    throw UserError(fmt::format("cobeam fem needs {} (Debian: apt-get install {}; scripts/install-deps.sh installs it)",
+                                program, program == "ccx" ? "calculix-ccx" : program));
+  const std::string line = fmt::format("cd '{}' && {} > {} 2>&1", dir.string(), command, log);
+  if (std::system(line.c_str()) != 0)
+    throw UserError(fmt::format("{} failed: see {}", program, (dir / log).string()));
+}
+
+// The nodes on each face of the box (within 1e-9 of its edge).
+std::array<std::vector<long>, 6> face_nodes(const Mesh& mesh, const Box& box) {
+  std::array<std::vector<long>, 6> faces;
+  const double tol = 1e-9 * box.size().maxCoeff();
+  for (std::size_t k = 0; k < mesh.node_id.size(); ++k)
+    for (int f = 0; f < 6; ++f) {
+      const int axis = f / 2;
+      const double plane = f % 2 ? box.hi[axis] : box.lo[axis];
+      if (std::abs(mesh.node_position[k][axis] - plane) <= tol) faces[f].push_back(mesh.node_id[k]);
+    }
+  return faces;
+}
+
+// The mean normal displacement of each face over its area: on each element face lying in the
+// plane, the integral of the quadratic interpolation (the mid-edge nodes carry a third of the
+// triangle's area each; the vertices, of a linear element, a third each).
+std::array<double, 6> face_displacement(const Mesh& mesh, const Results& r, const Box& box) {
+  static constexpr int faces[4][3] = {{0, 1, 2}, {0, 1, 3}, {1, 2, 3}, {0, 2, 3}};
+  // The mid-edge node of the vertices (a, b) in C3D10's order: 01, 12, 20, 03, 13, 23.
+  auto mid = [](int a, int b) {
+    static constexpr int edge[4][4] = {{-1, 4, 6, 7}, {4, -1, 5, 8}, {6, 5, -1, 9}, {7, 8, 9, -1}};
+    return edge[a][b];
+  };
+  std::array<double, 6> sum{}, area{};
+  const double tol = 1e-9 * box.size().maxCoeff();
+  for (const Mesh::Element& e : mesh.elements)
+    for (const auto& tri : faces) {
+      const Vec3 a = mesh.node_position[mesh.node_index.at(e.nodes[tri[0]])];
+      const Vec3 b = mesh.node_position[mesh.node_index.at(e.nodes[tri[1]])];
+      const Vec3 c = mesh.node_position[mesh.node_index.at(e.nodes[tri[2]])];
+      for (int f = 0; f < 6; ++f) {
+        const int axis = f / 2;
+        const double plane = f % 2 ? box.hi[axis] : box.lo[axis];
+        if (std::abs(a[axis] - plane) > tol || std::abs(b[axis] - plane) > tol || std::abs(c[axis] - plane) > tol)
+          continue;
+        const double A = 0.5 * (b - a).cross(c - a).norm();
+        double u = 0;
+        if (e.node_count == 10)
+          for (int k = 0; k < 3; ++k) u += r.displacement.at(e.nodes[mid(tri[k], tri[(k + 1) % 3])])[axis] / 3;
+        else
+          for (int k = 0; k < 3; ++k) u += r.displacement.at(e.nodes[tri[k]])[axis] / 3;
+        sum[f] += A * u;
+        area[f] += A;
+      }
+    }
+  std::array<double, 6> out{};
+  for (int f = 0; f < 6; ++f) out[f] = area[f] > 0 ? sum[f] / area[f] : 0.0;
+  return out;
+}
+
+// The volume-weighted mean stress of the elements whose centroid lies within `radius` of `at`.
+json probe_json(const Mesh& mesh, const Results& r, const Vec3& at, double radius) {
+  Mat3 sum = Mat3::Zero();
+  double volume = 0;
+  std::size_t count = 0;
+  for (const Mesh::Element& e : mesh.elements) {
+    Vec3 centroid = Vec3::Zero();
+    for (int k = 0; k < 4; ++k) centroid += mesh.node_position[mesh.node_index.at(e.nodes[k])] / 4;
+    if ((centroid - at).norm() > radius) continue;
+    const double v = r.volume.at(e.id);
+    sum += v * r.stress.at(e.id);
+    volume += v;
+    ++count;
+  }
+  json j = {{"position", {at.x(), at.y(), at.z()}}, {"radius", radius}, {"elements", count}};
+  if (count == 0) return j;
+  const Mat3 s = sum / volume;
+  j["trace"] = s.trace();
+  j["mean_stress"] = s.trace() / 3;
+  j["tensor"] = {{"xx", s(0, 0)}, {"yy", s(1, 1)}, {"zz", s(2, 2)}, {"xy", s(0, 1)}, {"xz", s(0, 2)}, {"yz", s(1, 2)}};
+  return j;
+}
+
+// The mean particle diameter of the case's packing, for the probes' radii: from the LS keys
+// (particles, target fraction) as d = (6 phi V / (pi N))^(1/3), else one twentieth of the box.
+double estimated_diameter(const json& resolved, const Box& box) {
+  const json& ls = resolved["packing"].value("ls", json::object());
+  if (resolved["packing"].value("source", std::string()) == "lubachevsky_stillinger" && ls.contains("particles"))
+    return std::cbrt(6 * ls.value("target_fraction", 0.6) * box.volume() / (M_PI * ls["particles"].get<double>()));
+  return box.size().minCoeff() / 20;
+}
+
+}  // namespace
+
+json run(const RunSettings& s, const json& resolved, const Options& o, const fs::path& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const Case c = make_case(s, resolved);
+  const double h = o.mesh_size > 0 ? o.mesh_size : c.box.size().minCoeff() / 20;
+  fs::create_directories(out);
+  fs::remove(out / "summary.json");
+  std::ofstream(out / "model.geo") << gmsh_geometry(c, h, o.order);
+  log::info("fem: meshing with gmsh (at most {:.4g} m between nodes, order {})", h, o.order);
+  run_tool("gmsh", "gmsh -3 model.geo -format inp -o mesh.inp", out, "gmsh.log");
+  const Mesh mesh = read_mesh(out / "mesh.inp");
+  const auto faces = face_nodes(mesh, c.box);
+  std::ofstream(out / "job.inp") << calculix_deck(c, "mesh.inp", faces, mesh.node_id);
+  log::info("fem: {} nodes, {} elements; solving with CalculiX", mesh.node_id.size(), mesh.elements.size());
+  run_tool("ccx", "ccx -i job", out, "ccx.log");
+  const Results r = read_results(out / "job.dat");
+
+  json j;
+  j["solver"] = "fem";
+  j["version"] = COBEAM_VERSION;
+  j["mesh"] = {{"nodes", mesh.node_id.size()}, {"elements", mesh.elements.size()}, {"size", h}, {"order", o.order}};
+  j["temperature_change"] = c.temperature_change;
+  const std::array<double, 6> u = face_displacement(mesh, r, c.box);
+  for (int f = 0; f < 6; ++f) j["face_displacement"][std::string(face_names[f])] = u[f];
+  const Vec3 size = c.box.size();
+  Vec3 cte;
+  for (int a = 0; a < 3; ++a) cte[a] = (u[2 * a + 1] - u[2 * a]) / (size[a] * c.temperature_change);
+  j["cte"] = {{"x", cte.x()}, {"y", cte.y()}, {"z", cte.z()}};
+  for (const Inclusion& inc : c.inclusions)
+    if (const int a = inc.shape.aligned_axis(); a >= 0) {
+      const double alpha = c.phases[0].cte;
+      j["axial_axis"] = std::string(1, "xyz"[a]);
+      j["cte_axial_relative"] = cte[a] / alpha;
+      j["cte_transverse_relative"] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
+      break;
+    }
+  const double d = o.probe_diameter > 0 ? o.probe_diameter : estimated_diameter(resolved, c.box);
+  j["probe_diameter"] = d;
+  for (const ProbeSettings& p : s.probes) j["probes"][p.name] = probe_json(mesh, r, p.position, p.radius_diameters * d);
+  j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  j["case"] = resolved;
+  write_json_atomically(out / "summary.json", j);
+  return j;
+}
+
+}  // namespace cobeam::fem

@@ -1,0 +1,23 @@
+#pragma once
+// `cobeam fem CASE --out DIR`: the case's continuum twin meshed by gmsh and solved by CalculiX
+// (docs/fem.md), reported with the keys of a DEM run's summary.json (CTE per axis, axial and
+// transverse CTE, face displacements, probes).
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "cobeam/io/run_settings.hpp"
+
+namespace cobeam::fem {
+
+struct Options {
+  double mesh_size = 0;        // m between nodes at most; 0: a twentieth of the box's shortest edge
+  int order = 2;               // 1: linear tetrahedra, 2: quadratic
+  double probe_diameter = 0;   // m: the mean particle diameter the probes' radii are counted in; 0: estimated
+};
+
+/// Writes DIR/model.geo, mesh.inp, job.inp, CalculiX's files and summary.json; returns the summary.
+nlohmann::json run(const RunSettings& settings, const nlohmann::json& resolved_case, const Options& options,
+                   const std::filesystem::path& out);
+
+}  // namespace cobeam::fem

@@ -1,0 +1,110 @@
+// `cobeam fem` against closed forms of a homogeneous cube under a uniform dT (quadratic
+// tetrahedra represent these linear displacement fields exactly, so a coarse mesh is enough and
+// the tolerances are the solver's round-off):
+// - symmetric faces x = 0, y = 0, z = 0, the others free: free expansion, CTE = alpha on every
+//   axis and no stress;
+// - all six faces symmetric: no strain, sigma = -E alpha dT / (1 - 2 nu) on each axis.
+// And a fibre composite with the fibre's CTE equal to the matrix's (c = 1): still a free
+// expansion whatever the stiffness contrast.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "support/shell.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kCube = R"(title = "A homogeneous cube heated by 10 K"
+solver = "static"
+[packing]
+source = "lubachevsky_stillinger"
+box = [0.0, 0.0, 0.0, 0.1, 0.1, 0.1]
+[packing.ls]
+particles = 1000
+[materials.alumina]
+density = 3900.0
+cte = 7.5e-6
+youngs_modulus = 350e9
+poisson_ratio = 0.22
+youngs_modulus_micro = 3.2e12
+radius_ratio = 0.5
+[materials.metal]
+density = 2700.0
+cte = 7.5e-6
+youngs_modulus = 69e9
+poisson_ratio = 0.28
+youngs_modulus_micro = 2.4e12
+radius_ratio = 0.3
+[phases]
+default = "alumina"
+[boundary.x_min]
+type = "symmetric"
+[boundary.y_min]
+type = "symmetric"
+[boundary.z_min]
+type = "symmetric"
+[temperature]
+ramp_to = 10.0
+ramp_time = 1e-3
+[probes.centre]
+position = [0.05, 0.05, 0.05]
+radius = 2.0
+)";
+
+nlohmann::json fem(const std::string& name, const std::string& text, const std::string& sets) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "case.toml") << text;
+  const auto r = cobeam::test::shell(fmt::format("{} fem {} --out {} --quiet --mesh-size 0.034 {}", COBEAM_BINARY,
+                                                 (dir / "case.toml").string(), (dir / "out").string(), sets));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "out" / "summary.json");
+  return in ? nlohmann::json::parse(in) : nlohmann::json{};
+}
+
+TEST(FemCommand, FreeCubeExpandsByAlphaWithoutStress) {
+  const nlohmann::json j = fem("cobeam_fem_free", kCube, "");
+  ASSERT_TRUE(j.contains("cte")) << j.dump();
+  for (const char* axis : {"x", "y", "z"}) EXPECT_NEAR(j["cte"][axis].get<double>(), 7.5e-6, 1e-9 * 7.5e-6) << axis;
+  const double scale = 350e9 * 7.5e-6 * 10;  // 26 MPa: the stress a held cube would carry
+  EXPECT_NEAR(j["probes"]["centre"]["trace"].get<double>(), 0.0, 1e-8 * scale);
+  EXPECT_GT(j["probes"]["centre"]["elements"].get<int>(), 0);
+}
+
+TEST(FemCommand, HeldCubeCarriesMinusEAlphaDTOverOneMinusTwoNu) {
+  std::string sets;
+  for (const char* face : {"x_max", "y_max", "z_max"}) sets += fmt::format(" --set boundary.{}.type='\"symmetric\"'", face);
+  const nlohmann::json j = fem("cobeam_fem_held", kCube, sets);
+  ASSERT_TRUE(j.contains("probes")) << j.dump();
+  const double sigma = -350e9 * 7.5e-6 * 10 / (1 - 2 * 0.22);
+  EXPECT_NEAR(j["probes"]["centre"]["trace"].get<double>(), 3 * sigma, 1e-8 * std::abs(3 * sigma));
+  for (const char* c : {"xx", "yy", "zz"})
+    EXPECT_NEAR(j["probes"]["centre"]["tensor"][c].get<double>(), sigma, 1e-8 * std::abs(sigma)) << c;
+  EXPECT_NEAR(j["probes"]["centre"]["tensor"]["xy"].get<double>(), 0.0, 1e-8 * std::abs(sigma));
+}
+
+TEST(FemCommand, FibreOfTheMatrixCteExpandsFreelyWhateverItsStiffness) {
+  const std::string text = std::string(kCube) + R"([[phases.inclusions]]
+material = "metal"
+shape = "cylinder"
+centre = [0.05, 0.05, 0.05]
+axis = [1.0, 0.0, 0.0]
+radius = 0.025
+)";
+  const nlohmann::json j = fem("cobeam_fem_fibre", text, "");
+  ASSERT_TRUE(j.contains("cte_axial_relative")) << j.dump();
+  EXPECT_EQ(j["axial_axis"], "x");
+  EXPECT_NEAR(j["cte_axial_relative"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["cte_transverse_relative"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["probes"]["centre"]["trace"].get<double>(), 0.0, 1e-8 * 350e9 * 7.5e-6 * 10);
+}
+
+}  // namespace
