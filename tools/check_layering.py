@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Checks that no include in src/cobeam runs upward through the layers (docs/architecture.md):
-app, then sim, then io / damage / solver / calibrate, then physics / packing / measure / thermal /
+app, then sim and fem, then io / damage / solver / calibrate, then physics / packing / measure / thermal /
 geometry / analytic, then model, then core. A folder may include its own layer and those below.
 Prints every offending line and exits 1 if there is one. Usage: tools/check_layering.py [ROOT]"""
 import os
@@ -12,7 +12,7 @@ LAYERS = [
     ["model"],
     ["physics", "packing", "measure", "thermal", "geometry", "analytic"],
     ["io", "damage", "solver", "calibrate"],
-    ["sim"],
+    ["sim", "fem"],
 ]
 RANK = {folder: rank for rank, folders in enumerate(LAYERS) for folder in folders}
 INCLUDE = re.compile(r'\s*#\s*include\s+"cobeam/(\w+)/')
