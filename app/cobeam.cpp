@@ -399,6 +399,15 @@ int main(int argc, char** argv) {
                       "estimated from the packing keys)")
       ->check(finite_number(0.0, false));
   fem_cmd->add_option("--compare", fem_compare, "A DEM run folder of the same case: its values beside the FE ones");
+  fem_cmd
+      ->add_option("--refine", fem_options.refine_levels,
+                   "Up to N mesh levels, each 1.25 times finer, until the CTEs and probes change by less than "
+                   "--refine-tolerance")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10));
+  fem_cmd->add_option("--refine-tolerance", fem_options.refine_tolerance, "Relative change that ends the refinement")
+      ->capture_default_str()
+      ->check(finite_number(0.0, false));
 
   RunArgs pack;
   std::string pack_file;

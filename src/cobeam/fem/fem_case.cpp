@@ -126,7 +126,11 @@ std::string gmsh_geometry(const Case& c, double mesh_size, int order) {
       if (c.inclusions[k].phase == ph) members += fmt::format("{}{}", members.empty() ? "" : ", ", k + 2);
     if (!members.empty()) geo += fmt::format("Physical Volume(\"PHASE{}\") = {{{}}};\n", ph, members);
   }
-  geo += fmt::format("Mesh.CharacteristicLengthMax = {:.17g};\nMesh.ElementOrder = {};\n", mesh_size, order);
+  // One size everywhere (gmsh otherwise sizes by its own rules below the maximum): a refinement
+  // level is then the same mesh, finer.
+  geo += fmt::format("Mesh.CharacteristicLengthMin = {0:.17g};\nMesh.CharacteristicLengthMax = {0:.17g};\n"
+                     "Mesh.ElementOrder = {1};\n",
+                     mesh_size, order);
   return geo;
 }
 

@@ -31,7 +31,7 @@ struct Case {
 /// symmetric, an axis with no symmetric face, a temperature that is not a uniform history).
 Case make_case(const RunSettings& settings, const nlohmann::json& resolved_case);
 
-/// The gmsh .geo text: volumes PHASE0, PHASE1, ..., at most `mesh_size` (m) between nodes,
+/// The gmsh .geo text: volumes PHASE0, PHASE1, ..., `mesh_size` (m) between nodes everywhere,
 /// elements of `order` (1: C3D4, 2: C3D10).
 std::string gmsh_geometry(const Case& c, double mesh_size, int order);
 

@@ -110,29 +110,21 @@ double estimated_diameter(const json& resolved, const Box& box) {
   return box.size().minCoeff() / 20;
 }
 
-}  // namespace
-
-json run(const RunSettings& s, const json& resolved, const Options& o, const fs::path& out) {
-  const auto start = std::chrono::steady_clock::now();
-  const Case c = make_case(s, resolved);
-  const double h = o.mesh_size > 0 ? o.mesh_size : c.box.size().minCoeff() / 20;
-  fs::create_directories(out);
-  fs::remove(out / "summary.json");
-  std::ofstream(out / "model.geo") << gmsh_geometry(c, h, o.order);
-  log::info("fem: meshing with gmsh (at most {:.4g} m between nodes, order {})", h, o.order);
-  run_tool("gmsh", "gmsh -3 model.geo -format inp -o mesh.inp", out, "gmsh.log");
-  const Mesh mesh = read_mesh(out / "mesh.inp");
+// One mesh size: meshes, solves and measures in `dir`; the values of summary.json that depend on it.
+json solve_level(const Case& c, const RunSettings& s, double h, int order, double diameter, const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "model.geo") << gmsh_geometry(c, h, order);
+  log::info("fem: meshing with gmsh (at most {:.4g} m between nodes, order {})", h, order);
+  run_tool("gmsh", "gmsh -3 model.geo -format inp -o mesh.inp", dir, "gmsh.log");
+  const Mesh mesh = read_mesh(dir / "mesh.inp");
   const auto faces = face_nodes(mesh, c.box);
-  std::ofstream(out / "job.inp") << calculix_deck(c, "mesh.inp", faces, mesh.node_id);
+  std::ofstream(dir / "job.inp") << calculix_deck(c, "mesh.inp", faces, mesh.node_id);
   log::info("fem: {} nodes, {} elements; solving with CalculiX", mesh.node_id.size(), mesh.elements.size());
-  run_tool("ccx", "ccx -i job", out, "ccx.log");
-  const Results r = read_results(out / "job.dat");
+  run_tool("ccx", "ccx -i job", dir, "ccx.log");
+  const Results r = read_results(dir / "job.dat");
 
   json j;
-  j["solver"] = "fem";
-  j["version"] = COBEAM_VERSION;
-  j["mesh"] = {{"nodes", mesh.node_id.size()}, {"elements", mesh.elements.size()}, {"size", h}, {"order", o.order}};
-  j["temperature_change"] = c.temperature_change;
+  j["mesh"] = {{"nodes", mesh.node_id.size()}, {"elements", mesh.elements.size()}, {"size", h}, {"order", order}};
   const std::array<double, 6> u = face_displacement(mesh, r, c.box);
   for (int f = 0; f < 6; ++f) j["face_displacement"][std::string(face_names[f])] = u[f];
   const Vec3 size = c.box.size();
@@ -147,9 +139,67 @@ json run(const RunSettings& s, const json& resolved, const Options& o, const fs:
       j["cte_transverse_relative"] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
       break;
     }
+  for (const ProbeSettings& p : s.probes)
+    j["probes"][p.name] = probe_json(mesh, r, p.position, p.radius_diameters * diameter);
+  return j;
+}
+
+// The largest relative change between two levels of the CTEs and the probes' traces; a value
+// near zero is compared against 1e-6 of its scale (the largest alpha; E alpha dT) instead of itself.
+double level_change(const Case& c, const json& coarse, const json& fine) {
+  double alpha = 0, stress = 0;
+  for (const Phase& p : c.phases) {
+    alpha = std::max(alpha, std::abs(p.cte));
+    stress = std::max(stress, std::abs(p.youngs_modulus * p.cte * c.temperature_change));
+  }
+  double worst = 0;
+  auto compare = [&](const json& a, const json& b, double scale) {
+    if (a.is_number() && b.is_number())
+      worst = std::max(worst, std::abs(a.get<double>() - b.get<double>()) /
+                                  std::max(std::abs(b.get<double>()), 1e-6 * scale));
+  };
+  for (const char* axis : {"x", "y", "z"}) compare(coarse["cte"][axis], fine["cte"][axis], alpha);
+  if (fine.contains("probes"))
+    for (auto it = fine["probes"].begin(); it != fine["probes"].end(); ++it)
+      compare(coarse["probes"][it.key()].value("trace", json()), it.value().value("trace", json()), stress);
+  return worst;
+}
+
+}  // namespace
+
+json run(const RunSettings& s, const json& resolved, const Options& o, const fs::path& out) {
+  const auto start = std::chrono::steady_clock::now();
+  const Case c = make_case(s, resolved);
+  const double h = o.mesh_size > 0 ? o.mesh_size : c.box.size().minCoeff() / 20;
   const double d = o.probe_diameter > 0 ? o.probe_diameter : estimated_diameter(resolved, c.box);
+  fs::create_directories(out);
+  fs::remove(out / "summary.json");
+  // Without refinement, one level in the folder itself; with it, level_K/ per size, each 1.25
+  // times finer (about twice the elements), until the values change by less than the tolerance.
+  json level = solve_level(c, s, h, o.order, d, o.refine_levels > 1 ? out / "level_0" : out);
+  json levels = json::array({level});
+  bool converged = false;
+  for (int k = 1; k < o.refine_levels && !converged; ++k) {
+    json finer = solve_level(c, s, h / std::pow(1.25, k), o.order, d, out / fmt::format("level_{}", k));
+    const double change = level_change(c, level, finer);
+    finer["change_from_previous"] = change;
+    log::info("fem: level {}: the CTEs and probes changed by at most {:.3g} %", k, 100 * change);
+    converged = change < o.refine_tolerance;
+    level = finer;
+    levels.push_back(level);
+  }
+  json j = level;
+  j["solver"] = "fem";
+  j["version"] = COBEAM_VERSION;
+  j["temperature_change"] = c.temperature_change;
   j["probe_diameter"] = d;
-  for (const ProbeSettings& p : s.probes) j["probes"][p.name] = probe_json(mesh, r, p.position, p.radius_diameters * d);
+  if (o.refine_levels > 1) {
+    for (json& l : levels) l.erase("face_displacement");
+    j["refinement"] = {{"levels", levels}, {"tolerance", o.refine_tolerance}, {"converged", converged}};
+    if (!converged)
+      log::warn("fem: after {} levels the values still changed by more than {:g} %", levels.size(),
+                100 * o.refine_tolerance);
+  }
   j["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   j["case"] = resolved;
   write_json_atomically(out / "summary.json", j);
