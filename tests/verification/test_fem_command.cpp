@@ -79,17 +79,20 @@ TEST(FemCommand, FreeCubeExpandsByAlphaWithoutStress) {
   EXPECT_GT(j["probes"]["centre"]["elements"].get<int>(), 0);
 }
 
-// Refinement stops at the first level whose values match the previous one's: for the free cube,
-// exact at any mesh, the second (its zero stress compared on 1e-6 of E alpha dT).
+// Refinement stops once two refinements in a row change the values by less than the tolerance:
+// for the free cube, exact at any mesh, at the third level of four (its zero stress compared on
+// 1e-6 of E alpha dT).
 TEST(FemCommand, RefinementStopsWhenTheValuesSettle) {
-  const nlohmann::json j = fem("cobeam_fem_refine", kCube, "--refine 3");
+  const nlohmann::json j = fem("cobeam_fem_refine", kCube, "--refine 4");
   ASSERT_TRUE(j.contains("refinement")) << j.dump();
   EXPECT_TRUE(j["refinement"]["converged"].get<bool>());
-  ASSERT_EQ(j["refinement"]["levels"].size(), 2u);
-  EXPECT_LT(j["refinement"]["levels"][1]["change_from_previous"].get<double>(), 1e-6);
-  EXPECT_GT(j["refinement"]["levels"][1]["mesh"]["elements"].get<int>(),
-            j["refinement"]["levels"][0]["mesh"]["elements"].get<int>());
-  EXPECT_EQ(j["mesh"], j["refinement"]["levels"][1]["mesh"]);
+  ASSERT_EQ(j["refinement"]["levels"].size(), 3u);
+  for (int k : {1, 2}) {
+    EXPECT_LT(j["refinement"]["levels"][k]["change_from_previous"].get<double>(), 1e-6) << k;
+    EXPECT_GT(j["refinement"]["levels"][k]["mesh"]["elements"].get<int>(),
+              j["refinement"]["levels"][k - 1]["mesh"]["elements"].get<int>()) << k;
+  }
+  EXPECT_EQ(j["mesh"], j["refinement"]["levels"][2]["mesh"]);
 }
 
 TEST(FemCommand, HeldCubeCarriesMinusEAlphaDTOverOneMinusTwoNu) {

@@ -78,16 +78,41 @@ std::array<double, 6> face_displacement(const Mesh& mesh, const Results& r, cons
   return out;
 }
 
-// The volume-weighted mean stress of the elements whose centroid lies within `radius` of `at`.
+// The share of a tetrahedron (its vertices) inside the sphere: 1 when every vertex is in it (a
+// sphere is convex), else the share of the 84 points of its barycentric lattice of order 6 that are.
+double share_inside(const std::array<Vec3, 4>& v, const Vec3& at, double radius) {
+  int in_vertices = 0;
+  for (const Vec3& x : v) in_vertices += (x - at).norm() <= radius;
+  if (in_vertices == 4) return 1.0;
+  Vec3 lo = v[0], hi = v[0];
+  for (const Vec3& x : v) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  if (((at.array() - radius) > hi.array()).any() || ((at.array() + radius) < lo.array()).any()) return 0.0;
+  constexpr int n = 6;
+  int inside = 0, total = 0;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; i + j <= n; ++j)
+      for (int k = 0; i + j + k <= n; ++k) {
+        const int l = n - i - j - k;
+        const Vec3 x = (i * v[0] + j * v[1] + k * v[2] + l * v[3]) / n;
+        inside += (x - at).norm() <= radius;
+        ++total;
+      }
+  return static_cast<double>(inside) / total;
+}
+
+// The volume-weighted mean stress over the sphere of `radius` about `at`: each element's mean
+// stress weighted by its volume inside the sphere (share_inside), so that the sphere's edge does
+// not jump by whole elements from one mesh to the next.
 json probe_json(const Mesh& mesh, const Results& r, const Vec3& at, double radius) {
   Mat3 sum = Mat3::Zero();
   double volume = 0;
   std::size_t count = 0;
   for (const Mesh::Element& e : mesh.elements) {
-    Vec3 centroid = Vec3::Zero();
-    for (int k = 0; k < 4; ++k) centroid += mesh.node_position[mesh.node_index.at(e.nodes[k])] / 4;
-    if ((centroid - at).norm() > radius) continue;
-    const double v = r.volume.at(e.id);
+    std::array<Vec3, 4> corners;
+    for (int k = 0; k < 4; ++k) corners[k] = mesh.node_position[mesh.node_index.at(e.nodes[k])];
+    const double share = share_inside(corners, at, radius);
+    if (share == 0) continue;
+    const double v = share * r.volume.at(e.id);
     sum += v * r.stress.at(e.id);
     volume += v;
     ++count;
@@ -177,17 +202,20 @@ json run(const RunSettings& s, const json& resolved, const Options& o, const fs:
   // Without refinement, one level in the folder itself; with it, level_K/ per size, each 1.25
   // times finer (about twice the elements), until the values change by less than the tolerance.
   json level = solve_level(c, s, h, o.order, d, o.refine_levels > 1 ? out / "level_0" : out);
+  // Converged after two refinements in a row that each change the values by less than the
+  // tolerance (one small change can be a coincidence of two meshes).
   json levels = json::array({level});
-  bool converged = false;
-  for (int k = 1; k < o.refine_levels && !converged; ++k) {
+  int settled = 0;
+  for (int k = 1; k < o.refine_levels && settled < 2; ++k) {
     json finer = solve_level(c, s, h / std::pow(1.25, k), o.order, d, out / fmt::format("level_{}", k));
     const double change = level_change(c, level, finer);
     finer["change_from_previous"] = change;
     log::info("fem: level {}: the CTEs and probes changed by at most {:.3g} %", k, 100 * change);
-    converged = change < o.refine_tolerance;
+    settled = change < o.refine_tolerance ? settled + 1 : 0;
     level = finer;
     levels.push_back(level);
   }
+  const bool converged = settled >= 2;
   json j = level;
   j["solver"] = "fem";
   j["version"] = COBEAM_VERSION;

@@ -15,7 +15,7 @@ struct Options {
   int order = 2;               // 1: linear tetrahedra, 2: quadratic
   double probe_diameter = 0;   // m: the mean particle diameter the probes' radii are counted in; 0: estimated
   // Mesh refinement: up to this many levels, each 1.25 times finer, stopping once the CTEs and
-  // the probes' traces change by less than refine_tolerance between two levels (1: one mesh).
+  // the probes' traces have changed by less than refine_tolerance twice in a row (1: one mesh).
   int refine_levels = 1;
   double refine_tolerance = 0.005;
 };
