@@ -23,6 +23,7 @@ struct Mesh {
     int phase = -1;
   };
   std::vector<Element> elements;
+  const Vec3& position(long node) const { return node_position[node_index.at(node)]; }
 };
 
 /// Throws UserError naming the file and line on what it cannot read.

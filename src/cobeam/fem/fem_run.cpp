@@ -55,9 +55,9 @@ std::array<double, 6> face_displacement(const Mesh& mesh, const Results& r, cons
   const double tol = 1e-9 * box.size().maxCoeff();
   for (const Mesh::Element& e : mesh.elements)
     for (const auto& tri : faces) {
-      const Vec3 a = mesh.node_position[mesh.node_index.at(e.nodes[tri[0]])];
-      const Vec3 b = mesh.node_position[mesh.node_index.at(e.nodes[tri[1]])];
-      const Vec3 c = mesh.node_position[mesh.node_index.at(e.nodes[tri[2]])];
+      const Vec3 a = mesh.position(e.nodes[tri[0]]);
+      const Vec3 b = mesh.position(e.nodes[tri[1]]);
+      const Vec3 c = mesh.position(e.nodes[tri[2]]);
       for (int f = 0; f < 6; ++f) {
         const int axis = f / 2;
         const double plane = f % 2 ? box.hi[axis] : box.lo[axis];
@@ -109,7 +109,7 @@ json probe_json(const Mesh& mesh, const Results& r, const Vec3& at, double radiu
   std::size_t count = 0;
   for (const Mesh::Element& e : mesh.elements) {
     std::array<Vec3, 4> corners;
-    for (int k = 0; k < 4; ++k) corners[k] = mesh.node_position[mesh.node_index.at(e.nodes[k])];
+    for (int k = 0; k < 4; ++k) corners[k] = mesh.position(e.nodes[k]);
     const double share = share_inside(corners, at, radius);
     if (share == 0) continue;
     const double v = share * r.volume.at(e.id);

@@ -69,14 +69,15 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
       m.radius_ratio = matrix.radius_ratio;
       break;
     case StiffnessMixing::harmonic:
-    case StiffnessMixing::arithmetic:
-    case StiffnessMixing::geometric: {  // geometric: replaced below
+    case StiffnessMixing::arithmetic: {
       const double ea = a.youngs_modulus_micro, eb = b.youngs_modulus_micro;
       m.youngs_modulus = rules.stiffness == StiffnessMixing::harmonic ? 2.0 * ea * eb / (ea + eb) : 0.5 * (ea + eb);
       m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + 0.5 * (a.poisson_ratio_micro + b.poisson_ratio_micro)));
       m.radius_ratio = 0.5 * (a.radius_ratio + b.radius_ratio);
       break;
     }
+    case StiffnessMixing::geometric:  // from the segment's shares: mix_geometric below
+      break;
   }
   switch (rules.cte) {
     case CteMixing::series:
@@ -91,7 +92,7 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
       m.cte = matrix.cte;
       m.cte_end_i = ra * matrix.cte / (ra + rb);
       break;
-    case CteMixing::geometric:
+    case CteMixing::geometric:  // mix_geometric below
       break;
   }
   if (seg) mix_geometric(materials, rules, *seg, m);

@@ -99,6 +99,7 @@ class ConductionSource final : public TemperatureSource {
         heat_(model.particles.size(), 0.0),
         counted_(model.particles.alive),
         initial_(temperature_),
+        exposure_(surface_exposure()),
         start_(describe_start(s)) {
     step_ = s.implicit ? s.implicit_step.value_or(std::numeric_limits<double>::infinity()) : stable_step();
     implicit_ = s.implicit;
@@ -146,29 +147,38 @@ class ConductionSource final : public TemperatureSource {
   const HeatLedger* heat_ledger() const override { return &ledger_; }
 
  private:
-  // min_i C_i / (sum of its bonds' G + h A on a convective face): forward Euler's stable step.
-  double stable_step() const {
-    std::vector<double> extra(model_.particles.size(), 0.0);
+  // Per particle, the conductance its faces give it to the outside (h A on a convective face),
+  // W/K: fixed, as the faces' h are.
+  std::vector<double> surface_exposure() const {
+    std::vector<double> exposure(model_.particles.size(), 0.0);
     for (int f = 0; f < 6; ++f)
       for (std::size_t k = 0; k < shares_.members[f].size(); ++k)
-        extra[shares_.members[f][k]] += faces_[f]->surface_conductance() * shares_.area[f][k];
-    return stable_thermal_step(model_, network_, extra);
+        exposure[shares_.members[f][k]] += faces_[f]->surface_conductance() * shares_.area[f][k];
+    return exposure;
+  }
+
+  // min_i C_i / (sum of its bonds' G + h A on a convective face): forward Euler's stable step.
+  double stable_step() const { return stable_thermal_step(model_, network_, exposure_); }
+
+  // Adds the flux and convection faces' heat at `time` into `heat` (W per present particle) and
+  // books h times it to each face.
+  void add_face_heat(double time, double h, std::vector<double>& heat) {
+    for (int f = 0; f < 6; ++f)
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
+        const std::uint32_t p = shares_.members[f][k];
+        if (!model_.particles.alive[p]) continue;
+        const double q = faces_[f]->heat_in(time, temperature_[p], shares_.area[f][k]);
+        heat[p] += q;
+        ledger_.face_heat[f] += h * q;
+      }
   }
 
   // One Euler step of length h, from the field at time_ (its heat flows) to the field at `to`.
   void advance(double h, double to) {
     count_removals();
     bond_heat_flow(model_, network_, temperature_, heat_);
-    const double from = to - h;
+    add_face_heat(to - h, h, heat_);
     const Particles& particles = model_.particles;
-    for (int f = 0; f < 6; ++f)
-      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
-        const std::uint32_t p = shares_.members[f][k];
-        if (!particles.alive[p]) continue;
-        const double q = faces_[f]->heat_in(from, temperature_[p], shares_.area[f][k]);
-        heat_[p] += q;
-        ledger_.face_heat[f] += h * q;
-      }
     const auto n = static_cast<std::ptrdiff_t>(temperature_.size());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
     for (std::ptrdiff_t p = 0; p < n; ++p)
@@ -191,24 +201,14 @@ class ConductionSource final : public TemperatureSource {
           if (model_.particles.alive[p]) temperature_[p] = *value, held_face[p] = f;
     std::vector<std::uint8_t> held(n, 0);
     for (std::size_t p = 0; p < n; ++p) held[p] = held_face[p] >= 0;
-    SurfaceExchange exchange{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+    SurfaceExchange exchange{std::vector<double>(n, 0.0), exposure_};
     for (int f = 0; f < 6; ++f)
-      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
-        const std::uint32_t p = shares_.members[f][k];
-        exchange.gain[p] += faces_[f]->heat_in(to, 0.0, shares_.area[f][k]);
-        exchange.loss[p] += faces_[f]->surface_conductance() * shares_.area[f][k];
-      }
+      for (std::size_t k = 0; k < shares_.members[f].size(); ++k)
+        exchange.gain[shares_.members[f][k]] += faces_[f]->heat_in(to, 0.0, shares_.area[f][k]);
     backward_euler_step(model_, network_, held, exchange, h, temperature_);
 
     std::vector<double> surface(n, 0.0);  // W per particle from the flux and convection faces
-    for (int f = 0; f < 6; ++f)
-      for (std::size_t k = 0; k < shares_.members[f].size(); ++k) {
-        const std::uint32_t p = shares_.members[f][k];
-        if (!model_.particles.alive[p]) continue;
-        const double q = faces_[f]->heat_in(to, temperature_[p], shares_.area[f][k]);
-        surface[p] += q;
-        ledger_.face_heat[f] += h * q;
-      }
+    add_face_heat(to, h, surface);
     bond_heat_flow(model_, network_, temperature_, heat_);
     for (std::size_t p = 0; p < n; ++p)
       if (held_face[p] >= 0)
@@ -254,6 +254,7 @@ class ConductionSource final : public TemperatureSource {
   double step_ = 0, time_ = 0;              // s: the sub-step (explicit: the stable one), the field's time
   bool implicit_ = false;
   std::vector<double> initial_;             // K per particle: the field at t = 0, the stored heat's zero
+  std::vector<double> exposure_;            // W/K per particle: surface_exposure()
   std::string start_;                       // the initial field, for describe()
   HeatLedger ledger_;
 };
