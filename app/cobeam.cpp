@@ -27,6 +27,7 @@
 #include "cobeam/packing/packing_stats.hpp"
 #include "cobeam/fem/fem_run.hpp"
 #include "cobeam/sim/calibration_run.hpp"
+#include "cobeam/sim/case_run.hpp"
 #include "cobeam/sim/simulation.hpp"
 #include "cobeam/sim/sweep.hpp"
 
@@ -56,18 +57,10 @@ void apply_common_options(const RunArgs& a) {
 // its origin and writes checkpoints; resume: it continues the folder's checkpoint.
 cobeam::RunResults simulate_case(const RunArgs& a, const std::vector<std::string>& overrides,
                                  const std::string& out_dir, bool resumable = false, bool resume = false) {
-  cobeam::io::RunCase rc = cobeam::io::read_run_case(a.case_file, overrides);
-  rc.settings.max_steps = a.max_steps;
-  rc.settings.stop_at_step = a.stop_at_step;
-  nlohmann::json calibration;
-  if (rc.settings.auto_calibration.enabled())
-    rc.settings.materials = cobeam::resolve_auto_calibration(rc.settings, rc.config.resolved(), calibration);
-  cobeam::RunContext context;
-  context.out_dir = out_dir, context.resolved_case = rc.config.resolved(), context.calibration = calibration;
-  if (resumable)
-    context.origin = cobeam::RunOrigin{std::filesystem::absolute(a.case_file), overrides, a.max_steps};
-  context.resume = resume;
-  return cobeam::run_simulation(rc.settings, context);
+  cobeam::CaseRunOptions options;
+  options.max_steps = a.max_steps, options.stop_at_step = a.stop_at_step;
+  options.resumable = resumable, options.resume = resume;
+  return cobeam::run_case_file(a.case_file, overrides, out_dir, options);
 }
 
 // Exit code 4 with how to go on, for a run stopped after its checkpoint.

@@ -525,6 +525,10 @@ Entry& Entry::min_length(std::size_t n) {
   return *this;
 }
 Entry& Entry::non_empty() { return min_length(1); }
+Entry& Entry::relative_to_case_file() {
+  file_path = true;
+  return *this;
+}
 Entry& Entry::row_length(std::size_t n) {
   row_len = n;
   return *this;

@@ -78,6 +78,7 @@ struct Entry {
   std::optional<std::size_t> exact_length;  // real_array, real_table (rows)
   std::optional<std::size_t> least_length;  // real_array, real_table (rows); table: entries
   std::optional<std::size_t> row_len;       // real_table only
+  bool file_path = false;                   // string: a file, relative to the case file's folder
 
   // --- builders (each returns *this) ---
   Entry& required();
@@ -109,6 +110,7 @@ struct Entry {
   Entry& min_length(std::size_t n);  // arrays/real_table: at least n; table: at least n entries
   Entry& non_empty();                // min_length(1)
   Entry& row_length(std::size_t n);  // real_table: every row has n numbers
+  Entry& relative_to_case_file();    // string: a file path, read relative to the case file
 
  private:
   Entry& set_default(Value v);

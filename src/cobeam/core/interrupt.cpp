@@ -15,13 +15,14 @@ extern "C" void on_signal(int signal_number) {
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  requested = 0;
+  previous_int_ = std::signal(SIGINT, on_signal);
+  previous_term_ = std::signal(SIGTERM, on_signal);
 }
 
 InterruptGuard::~InterruptGuard() {
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  std::signal(SIGINT, previous_int_ == SIG_ERR ? SIG_DFL : previous_int_);
+  std::signal(SIGTERM, previous_term_ == SIG_ERR ? SIG_DFL : previous_term_);
 }
 
 int interrupt_signal() { return requested; }

@@ -3,8 +3,19 @@
 // once the loop has run for `delay` seconds (short runs stay quiet).
 #include <chrono>
 #include <cstdint>
+#include <functional>
 
 namespace cobeam {
+
+/// Where a run's loop stands, for a caller that watches it (the Python module's callback).
+struct ProgressReport {
+  const char* stage;  // "explicit" (done: steps) or "static" (done: increments)
+  std::int64_t done, total;
+  double simulated_time;  // s
+};
+/// Called after every step or increment, outside any parallel region; it may throw to stop a static
+/// run, and stops an explicit run through request_interrupt (core/interrupt.hpp) at a checkpoint.
+using ProgressHook = std::function<void(const ProgressReport&)>;
 
 /// For progress reported by the work itself (a packing's events, a calibration's tests): whether a
 /// report at `seconds` since the start should print, every `interval` seconds and not before it.

@@ -204,7 +204,8 @@ void add_calibration_keys(Schema& s) {
   s.add(integer("calibration.max_steps", "steps", "Steps at most per tensile test").default_value(200000).min(100));
   s.add(string("calibration.file",
                "calibration.json read (and written) by calibration = \"auto\"; relative to the case file")
-            .default_value("calibration.json"));
+            .default_value("calibration.json")
+            .relative_to_case_file());
 }
 
 // [output].

@@ -75,9 +75,12 @@ class FrameWriter final : public OutputWriter {
                                           io::PointField::uint8("phase", p.phase),
                                           io::PointField::uint8("alive", p.alive),
                                           io::PointField::scalar("interface_damage", interface_damage_)};
-    if (!p.temperature.uniform()) {  // a uniform field is the series' temperature_change_K column
+    options_.field_data = {{"TimeValue", s.time}};
+    if (!p.temperature.uniform()) {
       temperature_ = p.temperature.per_particle();
       fields.push_back(io::PointField::scalar("temperature_change", temperature_));
+    } else {
+      options_.field_data.emplace_back("uniform_temperature_change", p.temperature.mean());
     }
     const std::string name = fmt::format("particles_{:06d}.vtu", frames_++);
     if (bonds_) fill_bond_cells(s.model);

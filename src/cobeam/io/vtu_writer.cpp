@@ -384,6 +384,14 @@ void write_particles_vtu(const std::string& path, std::span<const Vec3> position
       "header_type=\"UInt64\"{}>\n"
       "  <UnstructuredGrid>\n",
       options.compress ? " compressor=\"vtkZLibDataCompressor\"" : ""));
+  if (!options.field_data.empty()) {
+    arrays.text("    <FieldData>\n");
+    for (const auto& [name, value] : options.field_data)
+      arrays.text(fmt::format("      <DataArray type=\"Float64\" Name=\"{}\" NumberOfTuples=\"1\" format=\"ascii\">{:.17g}"
+                              "</DataArray>\n",
+                              xml_escape(name), value));
+    arrays.text("    </FieldData>\n");
+  }
   arrays.text(fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n_cells));
 
   arrays.text("      <PointData>\n");

@@ -15,6 +15,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct VtuOptions {
   // CellData of the bond lines, one value (or `components`) per bond, in the order of `bonds`.
   // The particles' vertex cells come first in the file and read 0 in these arrays.
   std::vector<PointField> bond_fields;
+  // FieldData: one number each for the whole frame (its time as ParaView's TimeValue, a uniform
+  // temperature change), written as text with every digit.
+  std::vector<std::pair<std::string, double>> field_data;
 };
 
 /// Writes one VTK_VERTEX cell per particle, then (if `bonds` is not empty) one VTK_LINE cell per

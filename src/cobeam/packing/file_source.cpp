@@ -30,7 +30,8 @@ Component<PackingSourcePtr> file_source_component() {
           [](config::Schema& s, const std::string& table) {
             s.add(config::string(table + ".file",
                                  "Packing file (text format, docs/packing-format.md); relative to the case file")
-                      .optional());
+                      .optional()
+                      .relative_to_case_file());
           },
           [](const config::Config& c, const std::string& table, config::Problems& problems) -> PackingSourcePtr {
             const std::string key = table + ".file";

@@ -92,9 +92,9 @@ EnergyResult energy_result(double initial, const EnergyLedger& ledger, double el
 class ExplicitLoop {
  public:
   ExplicitLoop(const RunSettings& s, Model& m, RunBoundary& b, RunOutputs& out, VerletIntegrator& integrator,
-               DamageProcess* damage, Checkpointer* checkpoints)
+               DamageProcess* damage, Checkpointer* checkpoints, const ProgressHook* hook)
       : s_(s), model_(m), boundary_(b), outputs_(out), integrator_(integrator), damage_(damage),
-        checkpoints_(checkpoints) {}
+        checkpoints_(checkpoints), hook_(hook) {}
 
   // The start: the energy the balance counts from, and the state at step 0.
   void start(SolveOutcome& o, ExplicitRun& e) {
@@ -118,6 +118,7 @@ class ExplicitLoop {
       if (shown) observe_and_write(step, steps, o, e);
       if (checkpoint) write_checkpoint(step, o, e);
       progress.update(step, integrator_.time());
+      if (hook_) (*hook_)({"explicit", step, steps, integrator_.time()});
     }
     for (const auto& [name, seconds] : outputs_.seconds())
       (name == "series" ? e.series_seconds : e.frame_seconds) += seconds;
@@ -204,6 +205,7 @@ class ExplicitLoop {
   VerletIntegrator& integrator_;
   DamageProcess* damage_;
   Checkpointer* checkpoints_;
+  const ProgressHook* hook_;
   double initial_energy_ = 0;
   DamageCounts logged_{};
 };
@@ -241,7 +243,8 @@ SolveOutcome solve_explicit(const RunSettings& s, Model& model, RunBoundary& bou
   Integration run(s, model, boundary, outputs, o);
   std::optional<Checkpointer> checkpoints;
   if (context.case_hash) checkpoints.emplace(s, context.out, *context.case_hash, model_hash(model));
-  ExplicitLoop loop(s, model, boundary, outputs, run.integrator, run.damage.get(), checkpoints ? &*checkpoints : nullptr);
+  ExplicitLoop loop(s, model, boundary, outputs, run.integrator, run.damage.get(), checkpoints ? &*checkpoints : nullptr,
+                    context.progress);
   if (context.resume) {
     const io::CheckpointContents c = checkpoints->read();
     ArchiveReader in(c.payload(), (checkpoint_folder(context.out) / "state.bin").string());

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cobeam/core/progress.hpp"
 #include "cobeam/io/run_results.hpp"
 #include "cobeam/io/run_settings.hpp"
 #include "cobeam/sim/checkpoint.hpp"
@@ -22,6 +23,7 @@ struct RunContext {
   // checkpoints and can be resumed; without it (sweeps, tests) it writes none.
   std::optional<RunOrigin> origin;
   bool resume = false;  // continue the folder's checkpoint instead of starting
+  ProgressHook progress;  // called after every step or increment (the Python module's callback), or none
 };
 
 RunResults run_simulation(const RunSettings& settings, const RunContext& context);

@@ -1,6 +1,7 @@
 #pragma once
 // The static solver's stage: equilibria at evenly spaced load times up to the end of the load
 // tables (or static.load_time), each observed like an explicit run's series row and frame.
+#include "cobeam/core/progress.hpp"
 #include "cobeam/io/run_settings.hpp"
 #include "cobeam/model/model.hpp"
 #include "cobeam/sim/boundary_stage.hpp"
@@ -9,8 +10,9 @@
 
 namespace cobeam {
 
-/// Throws UserError when an increment does not converge.
+/// Throws UserError when an increment does not converge; `progress`, if given, hears after each
+/// increment (and may throw to stop the run).
 SolveOutcome solve_static_increments(const RunSettings& settings, Model& model, RunBoundary& boundary,
-                                     RunOutputs& outputs);
+                                     RunOutputs& outputs, const ProgressHook* progress = nullptr);
 
 }  // namespace cobeam
