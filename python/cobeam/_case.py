@@ -41,7 +41,7 @@ class Case:
         if not os.path.isfile(path):
             raise _cobeam.CaseError(f"cannot open case file '{path}': no such file")
         case = cls(file=path)
-        case.check()
+        case._check_keys()
         return case
 
     @classmethod
@@ -58,7 +58,7 @@ class Case:
     def from_toml(cls, text: str) -> "Case":
         """A case from TOML text; relative paths in it are read from the working directory."""
         case = cls(text=text)
-        case.check()
+        case._check_keys()
         return case
 
     # --- changing one ---
@@ -76,9 +76,12 @@ class Case:
                 new.append(f"{key}={_cobeam.toml_literal(_to_json(value))}")
             except TypeError as e:
                 raise _cobeam.CaseError(f"{key}: {e}") from None
-        _cobeam.resolved_case(self._file, self._text, new, False)
+        _cobeam.resolved_case(self._file, self._text, new, False, False)
         self._overrides = new
         return self
+
+    def _check_keys(self) -> None:
+        _cobeam.resolved_case(self._file, self._text, self._overrides, False, False)
 
     def use_packing(self, packing: Packing) -> "Case":
         """Runs on these spheres instead of the case's packing source (written into the run folder
@@ -93,17 +96,20 @@ class Case:
 
     # --- reading one ---
     def check(self) -> None:
-        """Every check a run makes before it starts; CaseError lists every problem."""
-        _cobeam.resolved_case(self._file, self._text, self._overrides, True)
+        """Every check a run makes before it starts; CaseError lists every problem. (Loading and
+        set() check the keys, their types and ranges; a case only for calibrate() need not pass
+        this.)"""
+        _cobeam.resolved_case(self._file, self._text, self._overrides, True, False)
 
-    def to_dict(self) -> dict[str, Any]:
-        """The case with every default applied, as summary.json records it (Case.from_dict takes
-        it back)."""
-        return json.loads(_cobeam.resolved_case(self._file, self._text, self._overrides, False))
+    def to_dict(self, defaults: bool = False) -> dict[str, Any]:
+        """The case as given, with the overrides applied: Case.from_dict takes it back. With
+        defaults=True every default is filled in, as summary.json records the case; that dict also
+        holds the defaults of components the case does not choose, so it is a record, not an input."""
+        return json.loads(_cobeam.resolved_case(self._file, self._text, self._overrides, False, defaults))
 
     def get(self, key: str) -> Any:
         """One key's value, its default if the case does not give it (None where it has none)."""
-        node: Any = self.to_dict()
+        node: Any = self.to_dict(defaults=True)
         for part in key.split("."):
             if isinstance(node, list) and part.isdigit() and int(part) < len(node):
                 node = node[int(part)]

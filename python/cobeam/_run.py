@@ -166,6 +166,7 @@ def run(
     run at a checkpoint (RunInterrupted; cobeam.resume(out) continues it) and a static run after its
     increment (KeyboardInterrupt). quiet: only warnings on stderr."""
     c = as_case(case)
+    c.check()
     folder = os.path.abspath(os.fspath(out))
     file, overrides = c._as_file(folder)
     try:

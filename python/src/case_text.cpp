@@ -70,7 +70,9 @@ std::string toml_literal(const nlohmann::json& value) {
     const double v = value.get<double>();
     if (std::isnan(v)) return "nan";
     if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    return fmt::format("{}", v);  // shortest text that reads back to the same double
+    std::string text = fmt::format("{}", v);  // the shortest text that reads back to the same double
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";  // a float stays one (and -0.0 keeps its sign)
+    return text;
   }
   toml::table holder;
   put(holder, "v", value, "value");

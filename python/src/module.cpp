@@ -42,25 +42,27 @@ config::Config read_case(const std::optional<std::string>& file, const std::opti
   }
 }
 
-// The case as a file that reads the same from any folder: every default written out and every
-// path relative to the case file made absolute (from `base`, the folder it was relative to).
+// The case as a file that reads the same from any folder: every path relative to the case file
+// (given, or a default that applies) made absolute from `base`, the folder it was relative to.
 void write_standalone_case(const std::string& text, const std::vector<std::string>& overrides,
                            const std::string& base, const std::string& out_path) {
-  nlohmann::json resolved = read_case(std::nullopt, text, overrides, true).resolved();
+  const config::Config c = read_case(std::nullopt, text, overrides, false);
+  const nlohmann::json& resolved = c.resolved();
+  nlohmann::json given = c.given();
   for (const config::Entry& e : io::run_case_schema().entries()) {
     if (!e.file_path) continue;
     COBEAM_VERIFY(e.path.find('*') == std::string::npos && e.path.find("[]") == std::string::npos,
                   "a file path key inside a named table: " << e.path);
     std::string pointer = "/" + e.path;
-    for (char& c : pointer)
-      if (c == '.') c = '/';
+    for (char& ch : pointer)
+      if (ch == '.') ch = '/';
     const nlohmann::json::json_pointer at(pointer);
     if (resolved.contains(at) && resolved[at].is_string()) {
       const fs::path p(resolved[at].get<std::string>());
-      if (p.is_relative()) resolved[at] = (fs::absolute(base) / p).lexically_normal().string();
+      given[at] = p.is_relative() ? (fs::absolute(base) / p).lexically_normal().string() : p.string();
     }
   }
-  write_file_atomically(out_path, toml_document(resolved));
+  write_file_atomically(out_path, toml_document(given));
 }
 
 }  // namespace
@@ -90,11 +92,21 @@ PYBIND11_MODULE(_cobeam, m) {
   m.def(
       "resolved_case",
       [](std::optional<std::string> file, std::optional<std::string> text, const std::vector<std::string>& overrides,
-         bool full) { return read_case(file, text, overrides, full).resolved().dump(); },
-      py::arg("file"), py::arg("text"), py::arg("overrides"), py::arg("full"),
-      "The case with every default applied, as JSON text; CaseError lists every problem");
+         bool full, bool defaults) {
+        const cobeam::config::Config c = read_case(file, text, overrides, full);
+        return (defaults ? c.resolved() : c.given()).dump();
+      },
+      py::arg("file"), py::arg("text"), py::arg("overrides"), py::arg("full"), py::arg("defaults"),
+      "The case as given (or with every default applied), as JSON text; CaseError lists every problem");
   m.def(
-      "toml_document", [](const std::string& json) { return toml_document(nlohmann::json::parse(json)); },
+      "toml_document",
+      [](const std::string& json) {
+        try {
+          return toml_document(nlohmann::json::parse(json));
+        } catch (const cobeam::UserError& e) {
+          throw CaseError(e.what());
+        }
+      },
       "TOML text of a case given as JSON text");
   m.def(
       "toml_literal", [](const std::string& json) { return toml_literal(nlohmann::json::parse(json)); },

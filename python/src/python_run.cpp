@@ -109,6 +109,16 @@ void run_in_folder(Work&& work, py::object callback, double interval) {
   progress->raise_kept();
 }
 
+// A case reader's UserError as the CaseError it is.
+template <class Read>
+auto as_case_error(Read&& read) {
+  try {
+    return read();
+  } catch (const UserError& e) {
+    throw CaseError(e.what());
+  }
+}
+
 py::tuple packing_arrays(const Packing& p) {
   const auto n = static_cast<py::ssize_t>(p.size());
   py::array_t<double> centres({n, py::ssize_t{3}}), radii(n), lo(3), hi(3);
@@ -194,7 +204,7 @@ void bind_runs(py::module_& m) {
         Packing packing;
         {
           py::gil_scoped_release release;
-          packing = make_packing(io::read_packing_case(file, overrides).packing);
+          packing = make_packing(as_case_error([&] { return io::read_packing_case(file, overrides); }).packing);
         }
         return packing_arrays(packing);
       },
@@ -207,7 +217,7 @@ void bind_runs(py::module_& m) {
         nlohmann::json record;
         {
           py::gil_scoped_release release;
-          const io::CalibrationCase cc = io::read_calibration_case(file, overrides);
+          const io::CalibrationCase cc = as_case_error([&] { return io::read_calibration_case(file, overrides); });
           record = run_calibration(cc.settings, out, cc.config.resolved());
         }
         return record.dump();

@@ -1279,6 +1279,25 @@ void apply_override(toml::table& root, const Override& o, Problems& problems) {
   }
 }
 
+// A TOML node as JSON (the kinds a case holds: tables, arrays, numbers, booleans, strings).
+nlohmann::json node_json(const toml::node& node) {
+  if (const toml::table* t = node.as_table()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [key, value] : *t) j[std::string(key.str())] = node_json(value);
+    return j;
+  }
+  if (const toml::array* a = node.as_array()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const toml::node& value : *a) j.push_back(node_json(value));
+    return j;
+  }
+  if (auto v = node.value_exact<std::int64_t>()) return *v;
+  if (auto v = node.value_exact<double>()) return *v;
+  if (auto v = node.value_exact<bool>()) return *v;
+  if (auto v = node.value_exact<std::string>()) return *v;
+  return nlohmann::json();  // dates and times: no case key takes one
+}
+
 }  // namespace
 
 Config parse_case_string(std::string_view toml_text, std::string_view display_name,
@@ -1315,6 +1334,7 @@ Config ConfigBuilder::parse(std::string_view toml_text, std::string_view display
     builder.override_paths.push_back(joined(o.segments, o.segments.size()));
   }
   cfg.resolved_ = builder.walk_table(&document, 0, "", Location{cfg.file_, 0, 0});
+  cfg.given_ = node_json(document);
   problems.sort_by_location();
   problems.throw_if_any();
   return cfg;

@@ -226,6 +226,9 @@ class Config {
   // The whole case with every default applied, as nested JSON objects; arrays of tables are
   // JSON arrays, real_or_auto keys hold a number or "auto".
   const nlohmann::json& resolved() const { return resolved_; }
+  // The values as written, with the overrides applied and no defaults: a case file of the same
+  // meaning (resolved() also holds the defaults of components the case does not choose).
+  const nlohmann::json& given() const { return given_; }
   const std::string& file() const { return file_; }
   const Schema& schema() const { return schema_; }
 
@@ -245,6 +248,7 @@ class Config {
   std::map<std::string, std::vector<std::string>, std::less<>> names_;
   std::map<std::string, std::size_t, std::less<>> counts_;
   nlohmann::json resolved_ = nlohmann::json::object();
+  nlohmann::json given_ = nlohmann::json::object();
 };
 
 // Reads and validates a case file. `overrides` are "key.path=value" strings from --set; the value
