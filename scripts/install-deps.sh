@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libomp-dev zlib1g-dev
   libgtest-dev libbenchmark-dev valgrind
   python3 python3-numpy python3-matplotlib python3-meshio
+  python3-dev pybind11-dev python3-pytest python3-pandas
   calculix-ccx gmsh
 )
 missing=()
