@@ -39,8 +39,12 @@ if(COBEAM_NATIVE)
   target_compile_options(cobeam_lib PUBLIC -march=native)
 endif()
 cobeam_set_warnings(cobeam_lib)
-# The Python module links the library into a shared object.
-set_target_properties(cobeam_lib PROPERTIES POSITION_INDEPENDENT_CODE ${COBEAM_PYTHON_MODULE})
+# The Python module links the library into a shared object. Without semantic interposition the
+# library's own calls are bound and inlined as in an executable (-fPIE, GCC's default on Debian).
+if(COBEAM_PYTHON_MODULE)
+  set_target_properties(cobeam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(cobeam_lib PRIVATE -fno-semantic-interposition)
+endif()
 
 add_executable(cobeam app/cobeam.cpp)
 target_link_libraries(cobeam PRIVATE cobeam_lib CLI11::CLI11)
