@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -187,20 +188,30 @@ int fem_command(const RunArgs& a, cobeam::fem::Options o, const std::string& com
     if (!in) throw cobeam::UserError(fmt::format("--compare {}: no summary.json there (a finished run folder)", compare));
     dem = nlohmann::json::parse(in);
     if (o.probe_diameter == 0) o.probe_diameter = 2 * dem["mean_radius"].get<double>();
+    if (dem.contains("gauge_length"))
+      o.gauge_length = cobeam::Vec3(dem["gauge_length"]["x"].get<double>(), dem["gauge_length"]["y"].get<double>(),
+                                    dem["gauge_length"]["z"].get<double>());
   }
   nlohmann::json j = cobeam::fem::run(rc.settings, rc.config.resolved(), o, a.out);
   fmt::print("fem: {} elements; CTE (1/K) x = {:.6g}, y = {:.6g}, z = {:.6g}\n", j["mesh"]["elements"].get<long>(),
              j["cte"]["x"].get<double>(), j["cte"]["y"].get<double>(), j["cte"]["z"].get<double>());
   if (!dem.is_null()) {
-    auto row = [&](const std::string& label, const nlohmann::json::json_pointer& at) {
-      if (!j.contains(at) || !dem.contains(at) || j[at].is_null() || dem[at].is_null()) return;
-      const double f = j[at].get<double>(), d = dem[at].get<double>();
-      fmt::print("  {:<28} DEM {:>12.6g}   FEM {:>12.6g}   DEM/FEM - 1 = {:+.2f} %\n", label, d, f, 100 * (d / f - 1));
+    // One row: the FE value at `fe_at` beside the DEM's at `dem_at` (the same key unless given).
+    auto row = [&](const std::string& label, const nlohmann::json::json_pointer& fe_at,
+                   std::optional<nlohmann::json::json_pointer> dem_at = std::nullopt) {
+      const nlohmann::json::json_pointer at_dem = dem_at.value_or(fe_at);
+      if (!j.contains(fe_at) || !dem.contains(at_dem) || j[fe_at].is_null() || dem[at_dem].is_null()) return;
+      const double f = j[fe_at].get<double>(), d = dem[at_dem].get<double>();
+      fmt::print("  {:<32} DEM {:>12.6g}   FEM {:>12.6g}   DEM/FEM - 1 = {:+.2f} %\n", label, d, f, 100 * (d / f - 1));
       j["compare"][label] = {{"dem", d}, {"fem", f}, {"relative", d / f - 1}};
     };
     for (const char* axis : {"x", "y", "z"}) row(fmt::format("cte_{}", axis), nlohmann::json::json_pointer(fmt::format("/cte/{}", axis)));
     row("cte_axial_relative", "/cte_axial_relative"_json_pointer);
     row("cte_transverse_relative", "/cte_transverse_relative"_json_pointer);
+    // The same two against the FE field read as the DEM reads its own, on its face layers' planes.
+    row("cte_axial_relative (gauge)", "/at_gauge/cte_axial_relative"_json_pointer, "/cte_axial_relative"_json_pointer);
+    row("cte_transverse_relative (gauge)", "/at_gauge/cte_transverse_relative"_json_pointer,
+        "/cte_transverse_relative"_json_pointer);
     std::vector<std::string> probes;
     if (j.contains("probes"))
       for (auto it = j["probes"].begin(); it != j["probes"].end(); ++it) probes.push_back(it.key());

@@ -12,7 +12,11 @@ The legend sits beside the axes, so that it covers no data; the swept key labels
 its unit (sweep.json's param_unit); the title is the case's `title` (from the first run's
 summary.json; else the folder of the case file).
 
-Usage: tools/plot_sweep.py DIR [--out FILE.png|FILE.pdf|FILE.svg]   (default DIR/sweep.png)
+With --fem FILE (a table with the columns contrast, fem_axial_relative, fem_transverse_relative,
+such as examples/03_composite_cte_sweep/fem_sweep.py writes from `cobeam fem`) the FE cross-check
+is drawn too, as solid black-edged lines with crosses.
+
+Usage: tools/plot_sweep.py DIR [--fem FEM.csv] [--out FILE.png|FILE.pdf|FILE.svg]   (default DIR/sweep.png)
 Needs python3-numpy and python3-matplotlib (Debian)."""
 import argparse
 import csv
@@ -85,6 +89,29 @@ def relative_dem(data, axis, alpha_m):
     return data[f"cte_{axis}_per_K"] / alpha_m
 
 
+def read_fem(path):
+    """The FE table: {"contrast", "axial", "transverse"} arrays sorted by contrast."""
+    if not os.path.isfile(path):
+        fail(f"--fem {path}: no such file")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    need = ("contrast", "fem_axial_relative", "fem_transverse_relative")
+    if not rows or any(k not in rows[0] for k in need):
+        fail(f"--fem {path}: expected the columns {', '.join(need)} and at least one row")
+    try:
+        table = np.array([[float(r[k]) for k in need] for r in rows])
+    except ValueError as e:
+        fail(f"--fem {path}: {e}")
+    table = table[np.argsort(table[:, 0])]
+    return {"contrast": table[:, 0], "axial": table[:, 1], "transverse": table[:, 2]}
+
+
+def draw_fem(ax, fem, keep_contrast):
+    keep = keep_contrast(fem["contrast"])
+    for axis, colour in (("axial", "C0"), ("transverse", "C3")):
+        ax.plot(fem["contrast"][keep], fem[axis][keep], "x-", color=colour, mec="k", lw=1, ms=5, label=f"FE {axis}")
+
+
 def draw_composite(ax, c, data, alpha_m, keep):
     o = np.argsort(c[keep])
     x = c[keep][o]
@@ -114,7 +141,7 @@ def draw_composite(ax, c, data, alpha_m, keep):
     ax.grid(True, which="both", lw=0.3)
 
 
-def plot_composite(data):
+def plot_composite(data, fem=None):
     alpha_m = matrix_cte(data)
     if alpha_m is None:
         fail("the table has analytic columns but neither analytic.matrix_cte nor a relative CTE to normalise by")
@@ -126,6 +153,9 @@ def plot_composite(data):
     fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4.8), constrained_layout=True, squeeze=False)
     for ax, keep, tag in zip(axes[0], panels, "ab"):
         draw_composite(ax, c, data, alpha_m, keep)
+        if fem is not None:
+            lo, hi = c[keep].min(), c[keep].max()
+            draw_fem(ax, fem, lambda x: (x >= lo * (1 - 1e-9)) & (x <= hi * (1 + 1e-9)))
         if len(panels) == 2:
             ax.set_title(f"({tag}) c {'≤' if keep is below else '≥'} 1")
     axes[0][-1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
@@ -180,6 +210,7 @@ def axis_label(param, unit):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep_dir", help="the sweep's output folder (holds sweep.csv)")
+    parser.add_argument("--fem", help="FE values to draw beside the DEM (contrast, fem_axial_relative, fem_transverse_relative)")
     parser.add_argument("--out", help="PNG, PDF or SVG file (default SWEEP_DIR/sweep.png)")
     args = parser.parse_args()
     out = args.out or os.path.join(args.sweep_dir, "sweep.png")
@@ -201,8 +232,10 @@ def main():
         title = case_file_title(record["case"]) or title
     analytic = [h for h in header if h.startswith("analytic.") and has(data, h)]
     if analytic and has(data, "contrast"):
-        fig = plot_composite(data)
+        fig = plot_composite(data, read_fem(args.fem) if args.fem else None)
     else:
+        if args.fem:
+            fail("--fem needs a composite sweep (a table with the analytic columns and a contrast)")
         fig = plot_homogeneous(data, param, unit)
     n = len(data["value"])
     fig.suptitle(f"{title}\nsweep of {param or 'a key'}: {n} run{'s' if n != 1 else ''}")

@@ -94,14 +94,17 @@ def test_ctrl_c_stops_a_static_run_after_its_increment(tmp_path, small_silica):
 def test_the_gil_is_released_while_a_run_computes(tmp_path, small_silica):
     case = small_silica.copy().set("packing.ls.particles", 3000)
     worker = threading.Thread(target=cobeam.run, args=(case, tmp_path / "r"), kwargs={"quiet": True})
-    ticks = []
+    ticks = [time.perf_counter()]
     worker.start()
     while worker.is_alive():
-        ticks.append(time.perf_counter())
         time.sleep(0.005)
+        ticks.append(time.perf_counter())
     worker.join()
-    assert len(ticks) > 50, "the run took too short a time to tell"
-    assert max(np.diff(ticks)) < 0.25  # Python ran throughout (a held GIL would stall it for the whole run)
+    duration = ticks[-1] - ticks[0]
+    assert duration > 0.5, "the run took too short a time to tell"
+    # Python ran throughout: a GIL held by the run would stall this loop for the whole run (the
+    # bound leaves room for a loaded machine's scheduling delays).
+    assert max(np.diff(ticks)) < 0.3 * duration
 
 
 def test_frames_series_and_probes_read_back(tmp_path, small_silica):

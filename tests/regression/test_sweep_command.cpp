@@ -146,6 +146,24 @@ TEST(SweepCommand, PlotSweepNamesAMissingOrMalformedTable) {
   EXPECT_NE(r.output.find("oops"), std::string::npos) << r.output;
 }
 
+// Example 03's committed table with its FE cross-check drawn beside it; a FE table without the
+// expected columns is named.
+TEST(SweepCommand, PlotSweepDrawsTheFeCrossCheck) {
+  const fs::path dir = fresh_dir("plot_fem");
+  fs::create_directories(dir);
+  const fs::path example = fs::path(COBEAM_SOURCE_DIR) / "examples" / "03_composite_cte_sweep";
+  fs::copy_file(example / "sweep_100k.csv", dir / "sweep.csv");
+  const std::string plot = std::string(COBEAM_PYTHON) + " " + COBEAM_SOURCE_DIR + "/tools/plot_sweep.py " +
+                           dir.string() + " --fem ";
+  auto r = shell(plot + (example / "fem_sweep.csv").string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_GT(fs::exists(dir / "sweep.png") ? fs::file_size(dir / "sweep.png") : 0u, 1000u) << r.output;
+  std::ofstream(dir / "bad_fem.csv") << "contrast,axial\n1,1\n";
+  r = shell(plot + (dir / "bad_fem.csv").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.output.find("fem_axial_relative"), std::string::npos) << r.output;
+}
+
 TEST(SweepValues, SplitAtTopLevelCommasOnly) {
   using cobeam::split_sweep_values;
   EXPECT_EQ(split_sweep_values("1e-5, 2e-5"), (std::vector<std::string>{"1e-5", "2e-5"}));

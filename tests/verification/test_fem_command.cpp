@@ -79,6 +79,26 @@ TEST(FemCommand, FreeCubeExpandsByAlphaWithoutStress) {
   EXPECT_GT(j["probes"]["centre"]["elements"].get<int>(), 0);
 }
 
+// Read as a DEM run reads its own (the mean displacement on the planes of a compared run's face
+// layers, here a stand-in run folder with only the keys --compare reads): a free expansion is
+// uniform, so every pair of planes gives alpha, to the 7 digits CalculiX prints each nodal
+// displacement with (the planes cut elements between nodes of generic coordinates).
+TEST(FemCommand, FreeCubeReadOnADemRunsGaugePlanesExpandsByAlpha) {
+  const fs::path dem = fs::temp_directory_path() / "cobeam_fem_gauge_dem";
+  fs::remove_all(dem);
+  fs::create_directories(dem);
+  const nlohmann::json summary = {{"mean_radius", 0.004},
+                                  {"gauge_length", {{"x", 0.093}, {"y", 0.0851}, {"z", 0.0777}}},
+                                  {"cte", {{"x", 7.5e-6}, {"y", 7.5e-6}, {"z", 7.5e-6}}}};
+  std::ofstream(dem / "summary.json") << summary.dump();
+  const nlohmann::json j = fem("cobeam_fem_gauge", kCube, "--compare " + dem.string());
+  ASSERT_TRUE(j.contains("at_gauge")) << j.dump();
+  EXPECT_EQ(j["at_gauge"]["gauge_length"], nlohmann::json({0.093, 0.0851, 0.0777}));
+  for (const char* axis : {"x", "y", "z"})
+    EXPECT_NEAR(j["at_gauge"]["cte"][axis].get<double>(), 7.5e-6, 1e-6 * 7.5e-6) << axis;
+  EXPECT_NEAR(j["compare"]["cte_x"]["relative"].get<double>(), 0.0, 1e-9);
+}
+
 // Refinement stops once two refinements in a row change the values by less than the tolerance:
 // for the free cube, exact at any mesh, at the third level of four (its zero stress compared on
 // 1e-6 of E alpha dT).

@@ -1,9 +1,12 @@
 #include "cobeam/fem/fem_run.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -78,6 +81,83 @@ std::array<double, 6> face_displacement(const Mesh& mesh, const Results& r, cons
   return out;
 }
 
+// The displacement at barycentric coordinates `b` of an element: quadratic (C3D10, vertices
+// L (2L - 1), mid-edge nodes 4 L_a L_b in the order 01, 12, 20, 03, 13, 23) or linear.
+Vec3 displacement_at(const Mesh::Element& e, const Results& r, const std::array<double, 4>& b) {
+  auto u = [&](int k) { return r.displacement.at(e.nodes[k]); };
+  Vec3 out = Vec3::Zero();
+  if (e.node_count != 10) {
+    for (int k = 0; k < 4; ++k) out += b[k] * u(k);
+    return out;
+  }
+  static constexpr int edge[6][2] = {{0, 1}, {1, 2}, {2, 0}, {0, 3}, {1, 3}, {2, 3}};
+  for (int k = 0; k < 4; ++k) out += b[k] * (2 * b[k] - 1) * u(k);
+  for (int k = 0; k < 6; ++k) out += 4 * b[edge[k][0]] * b[edge[k][1]] * u(4 + k);
+  return out;
+}
+
+// The mean displacement along `axis` over the plane x_axis = p, exact for the element's
+// interpolation: each tetrahedron the plane cuts gives a triangle or a quadrilateral (its corners
+// on the cut edges, in barycentric coordinates), split into triangles, each integrated by its edge
+// midpoints (exact for a quadratic).
+double plane_mean_displacement(const Mesh& mesh, const Results& r, int axis, double p) {
+  using Bary = std::array<double, 4>;
+  double sum = 0, area = 0;
+  for (const Mesh::Element& e : mesh.elements) {
+    std::array<Vec3, 4> v;
+    std::array<double, 4> side;
+    for (int k = 0; k < 4; ++k) v[k] = mesh.position(e.nodes[k]), side[k] = v[k][axis] - p;
+    std::vector<Bary> corners;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        if ((side[a] < 0) != (side[b] < 0)) {
+          const double t = side[a] / (side[a] - side[b]);
+          Bary bary{};
+          bary[a] = 1 - t, bary[b] = t;
+          corners.push_back(bary);
+        }
+    if (corners.size() < 3) continue;
+    auto at = [&](const Bary& b) { return b[0] * v[0] + b[1] * v[1] + b[2] * v[2] + b[3] * v[3]; };
+    if (corners.size() == 4) {  // a quadrilateral: order its corners around their centre
+      Vec3 centre = Vec3::Zero();
+      for (const Bary& c : corners) centre += at(c) / 4;
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      std::sort(corners.begin(), corners.end(), [&](const Bary& c1, const Bary& c2) {
+        const Vec3 d1 = at(c1) - centre, d2 = at(c2) - centre;
+        return std::atan2(d1[w], d1[u]) < std::atan2(d2[w], d2[u]);
+      });
+    }
+    for (std::size_t k = 1; k + 1 < corners.size(); ++k) {
+      const std::array<Bary, 3> tri{corners[0], corners[k], corners[k + 1]};
+      const double A = 0.5 * (at(tri[1]) - at(tri[0])).cross(at(tri[2]) - at(tri[0])).norm();
+      double mean = 0;
+      for (int m = 0; m < 3; ++m) {
+        Bary mid;
+        for (int q = 0; q < 4; ++q) mid[q] = 0.5 * (tri[m][q] + tri[(m + 1) % 3][q]);
+        mean += displacement_at(e, r, mid)[axis] / 3;
+      }
+      sum += A * mean;
+      area += A;
+    }
+  }
+  COBEAM_VERIFY(area > 0, "the plane x_" << axis << " = " << p << " cuts no element of the mesh");
+  return sum / area;
+}
+
+// The CTE per axis as a DEM run measures it: the mean displacement on the mean centre planes of
+// its face layers, (L - l) / 2 inside each face (l the DEM's gauge length: a packing's layers are
+// alike at both ends), over the gauge length.
+Vec3 gauge_cte(const Mesh& mesh, const Results& r, const Case& c, const Vec3& gauge) {
+  Vec3 cte;
+  for (int a = 0; a < 3; ++a) {
+    const double inset = 0.5 * (c.box.size()[a] - gauge[a]);
+    const double u_lo = plane_mean_displacement(mesh, r, a, c.box.lo[a] + inset);
+    const double u_hi = plane_mean_displacement(mesh, r, a, c.box.hi[a] - inset);
+    cte[a] = (u_hi - u_lo) / (gauge[a] * c.temperature_change);
+  }
+  return cte;
+}
+
 // The share of a tetrahedron (its vertices) inside the sphere: 1 when every vertex is in it (a
 // sphere is convex), else the share of the 84 points of its barycentric lattice of order 6 that are.
 double share_inside(const std::array<Vec3, 4>& v, const Vec3& at, double radius) {
@@ -136,7 +216,21 @@ double estimated_diameter(const json& resolved, const Box& box) {
 }
 
 // One mesh size: meshes, solves and measures in `dir`; the values of summary.json that depend on it.
-json solve_level(const Case& c, const RunSettings& s, double h, int order, double diameter, const fs::path& dir) {
+// The axial and transverse CTE relative to the matrix's, for the first inclusion along an axis,
+// under the keys `prefix`cte_axial_relative and ..._transverse_relative.
+void add_fibre_ratios(json& j, const Case& c, const Vec3& cte, const std::string& suffix) {
+  for (const Inclusion& inc : c.inclusions)
+    if (const int a = inc.shape.aligned_axis(); a >= 0) {
+      const double alpha = c.phases[0].cte;
+      j["axial_axis"] = std::string(1, "xyz"[a]);
+      j["cte_axial_relative" + suffix] = cte[a] / alpha;
+      j["cte_transverse_relative" + suffix] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
+      return;
+    }
+}
+
+json solve_level(const Case& c, const RunSettings& s, double h, int order, double diameter,
+                 const std::optional<Vec3>& gauge, const fs::path& dir) {
   fs::create_directories(dir);
   std::ofstream(dir / "model.geo") << gmsh_geometry(c, h, order);
   log::info("fem: meshing with gmsh (at most {:.4g} m between nodes, order {})", h, order);
@@ -156,14 +250,14 @@ json solve_level(const Case& c, const RunSettings& s, double h, int order, doubl
   Vec3 cte;
   for (int a = 0; a < 3; ++a) cte[a] = (u[2 * a + 1] - u[2 * a]) / (size[a] * c.temperature_change);
   j["cte"] = {{"x", cte.x()}, {"y", cte.y()}, {"z", cte.z()}};
-  for (const Inclusion& inc : c.inclusions)
-    if (const int a = inc.shape.aligned_axis(); a >= 0) {
-      const double alpha = c.phases[0].cte;
-      j["axial_axis"] = std::string(1, "xyz"[a]);
-      j["cte_axial_relative"] = cte[a] / alpha;
-      j["cte_transverse_relative"] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
-      break;
-    }
+  add_fibre_ratios(j, c, cte, "");
+  if (gauge) {
+    const Vec3 g = gauge_cte(mesh, r, c, *gauge);
+    j["at_gauge"]["gauge_length"] = {gauge->x(), gauge->y(), gauge->z()};
+    j["at_gauge"]["cte"] = {{"x", g.x()}, {"y", g.y()}, {"z", g.z()}};
+    add_fibre_ratios(j["at_gauge"], c, g, "");
+    j["at_gauge"].erase("axial_axis");
+  }
   for (const ProbeSettings& p : s.probes)
     j["probes"][p.name] = probe_json(mesh, r, p.position, p.radius_diameters * diameter);
   return j;
@@ -201,13 +295,14 @@ json run(const RunSettings& s, const json& resolved, const Options& o, const fs:
   fs::remove(out / "summary.json");
   // Without refinement, one level in the folder itself; with it, level_K/ per size, each 1.25
   // times finer (about twice the elements), until the values change by less than the tolerance.
-  json level = solve_level(c, s, h, o.order, d, o.refine_levels > 1 ? out / "level_0" : out);
+  json level = solve_level(c, s, h, o.order, d, o.gauge_length, o.refine_levels > 1 ? out / "level_0" : out);
   // Converged after two refinements in a row that each change the values by less than the
   // tolerance (one small change can be a coincidence of two meshes).
   json levels = json::array({level});
   int settled = 0;
   for (int k = 1; k < o.refine_levels && settled < 2; ++k) {
-    json finer = solve_level(c, s, h / std::pow(1.25, k), o.order, d, out / fmt::format("level_{}", k));
+    json finer =
+        solve_level(c, s, h / std::pow(1.25, k), o.order, d, o.gauge_length, out / fmt::format("level_{}", k));
     const double change = level_change(c, level, finer);
     finer["change_from_previous"] = change;
     log::info("fem: level {}: the CTEs and probes changed by at most {:.3g} %", k, 100 * change);

@@ -3,9 +3,11 @@
 // (docs/fem.md), reported with the keys of a DEM run's summary.json (CTE per axis, axial and
 // transverse CTE, face displacements, probes).
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
+#include "cobeam/core/vec.hpp"
 #include "cobeam/io/run_settings.hpp"
 
 namespace cobeam::fem {
@@ -18,6 +20,9 @@ struct Options {
   // the probes' traces have changed by less than refine_tolerance twice in a row (1: one mesh).
   int refine_levels = 1;
   double refine_tolerance = 0.005;
+  // A DEM run's gauge lengths (m per axis, between its face layers' mean centre planes): with them
+  // the CTE is also measured as the DEM measures it, from the mean displacement on those planes.
+  std::optional<Vec3> gauge_length;
 };
 
 /// Writes DIR/model.geo, mesh.inp, job.inp, CalculiX's files and summary.json; returns the summary.
