@@ -14,7 +14,8 @@ summary.json; else the folder of the case file).
 
 With --fem FILE (a table with the columns contrast, fem_axial_relative, fem_transverse_relative,
 such as examples/03_composite_cte_sweep/fem_sweep.py writes from `cobeam fem`) the FE cross-check
-is drawn too, as solid black-edged lines with crosses.
+is drawn too, as dark dash-dotted lines with crosses; where the table also has fem_*_relative_at_gauge (the FE field
+read on the DEM's face-layer planes, as the DEM reads its own), those as thin dashed lines.
 
 Usage: tools/plot_sweep.py DIR [--fem FEM.csv] [--out FILE.png|FILE.pdf|FILE.svg]   (default DIR/sweep.png)
 Needs python3-numpy and python3-matplotlib (Debian)."""
@@ -102,14 +103,22 @@ def read_fem(path):
         table = np.array([[float(r[k]) for k in need] for r in rows])
     except ValueError as e:
         fail(f"--fem {path}: {e}")
-    table = table[np.argsort(table[:, 0])]
-    return {"contrast": table[:, 0], "axial": table[:, 1], "transverse": table[:, 2]}
+    order = np.argsort(table[:, 0])
+    fem = {"contrast": table[order, 0], "axial": table[order, 1], "transverse": table[order, 2]}
+    for axis in ("axial", "transverse"):
+        name = f"fem_{axis}_relative_at_gauge"
+        if name in rows[0] and all(r[name].strip() for r in rows):
+            fem[f"{axis}_at_gauge"] = np.array([float(r[name]) for r in rows])[order]
+    return fem
 
 
 def draw_fem(ax, fem, keep_contrast):
     keep = keep_contrast(fem["contrast"])
-    for axis, colour in (("axial", "C0"), ("transverse", "C3")):
-        ax.plot(fem["contrast"][keep], fem[axis][keep], "x-", color=colour, mec="k", lw=1, ms=5, label=f"FE {axis}")
+    for axis, colour in (("axial", "navy"), ("transverse", "darkred")):  # darker than the DEM's and CCA's
+        ax.plot(fem["contrast"][keep], fem[axis][keep], "x-.", color=colour, lw=1, ms=6, label=f"FE {axis}")
+        if f"{axis}_at_gauge" in fem:
+            ax.plot(fem["contrast"][keep], fem[f"{axis}_at_gauge"][keep], "--", color=colour, lw=0.8,
+                    label=f"FE {axis}, on the DEM's layer planes")
 
 
 def draw_composite(ax, c, data, alpha_m, keep):
