@@ -3,9 +3,11 @@
 // and overlapping inclusions as an input error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "cobeam/core/error.hpp"
+#include "cobeam/packing/packing.hpp"
 #include "cobeam/packing/phase_geometry.hpp"
 
 namespace {
@@ -145,6 +147,47 @@ TEST(PhaseGeometry, ChordsOfLinesThroughEachShape) {
   expect_chord(box, Vec3(-1, 0.5, 0.5), Vec3(3, 0.5, 0.5), 0.25, 0.5);
   EXPECT_FALSE(box.chord(Vec3(-1, 1.5, 0.5), Vec3(3, 1.5, 0.5)).has_value());
   expect_chord(box, Vec3(-1, -1, -1), Vec3(2, 2, 2), 1.0 / 3, 2.0 / 3);
+}
+
+
+TEST(PhaseGeometry, SignedDistancesOfEachShape) {
+  Shape sphere;
+  sphere.kind = ShapeKind::sphere, sphere.centre = Vec3(1, 1, 1), sphere.radius = 0.5;
+  EXPECT_DOUBLE_EQ(sphere.signed_distance(Vec3(1, 1, 1)), -0.5);
+  EXPECT_DOUBLE_EQ(sphere.signed_distance(Vec3(2, 1, 1)), 0.5);
+  Shape cylinder;
+  cylinder.kind = ShapeKind::cylinder, cylinder.centre = Vec3(0, 1, 1), cylinder.axis = Vec3::UnitX();
+  cylinder.radius = 0.25;
+  EXPECT_DOUBLE_EQ(cylinder.signed_distance(Vec3(7, 1, 1.75)), 0.5);  // along the axis: no matter
+  EXPECT_DOUBLE_EQ(cylinder.signed_distance(Vec3(-3, 1.125, 1)), -0.125);
+  Shape box;
+  box.kind = ShapeKind::box, box.box = Box{Vec3(0, 0, 0), Vec3(1, 2, 3)};
+  EXPECT_DOUBLE_EQ(box.signed_distance(Vec3(0.5, 1, 1.5)), -0.5);  // nearest the x faces
+  EXPECT_DOUBLE_EQ(box.signed_distance(Vec3(0.5, 1, 3.25)), 0.25);
+  EXPECT_DOUBLE_EQ(box.signed_distance(Vec3(1.3, 2.4, 1)), 0.5);  // beyond an edge: 0.3, 0.4
+}
+
+// By volume, a fibre's particles hold its geometric share of the particle volume to within half a
+// particle, and only particles at its surface differ from the centre rule.
+TEST(PhaseGeometry, AssignmentByVolumeMeetsTheGeometricShare) {
+  const Packing packing = make_jittered_packing(Box{Vec3::Zero(), Vec3(0.1, 0.1, 0.1)}, 20, 0.2, 3);
+  Inclusion fibre;
+  fibre.shape.kind = ShapeKind::cylinder, fibre.shape.centre = Vec3(0.05, 0.05, 0.05);
+  fibre.shape.axis = Vec3::UnitX(), fibre.shape.radius = 0.025;
+  const std::vector<Inclusion> inclusions{fibre};
+  const auto by_centre = assign_phases(packing, inclusions), by_volume = assign_phases_by_volume(packing, inclusions);
+  double held = 0, largest = 0;
+  for (std::size_t p = 0; p < packing.size(); ++p) {
+    const double v = 4.0 / 3.0 * pi * std::pow(packing.radius[p], 3);
+    largest = std::max(largest, v);
+    if (by_volume[p] == 1) held += v;
+    if (by_volume[p] != by_centre[p]) {
+      EXPECT_LT(std::abs(fibre.shape.signed_distance(packing.centre[p])), 2 * packing.max_radius()) << p;
+    }
+  }
+  const double target = geometric_volume_fraction(fibre.shape, packing.box).value * packing.solid_volume();
+  EXPECT_LE(std::abs(held - target), 0.5 * largest);
+  EXPECT_NE(by_volume, by_centre);  // the jittered lattice's centre rule misses the share
 }
 
 }  // namespace

@@ -87,6 +87,11 @@ void add_bonding_and_phase_keys(Schema& s) {
                "mean, or the matrix's; geometric: every bond that an inclusion's surface cuts, alpha weighted by "
                "the lengths of its segment in each phase")
             .default_value("series"));
+  s.add(choice("phases.assignment", {"centre", "volume"},
+               "Which particles belong to an inclusion: those whose centre lies inside it (centre), or the ones "
+               "nearest its inside surface whose volume makes its geometric share of the particles' volume "
+               "(volume; docs/theory/composite.md)")
+            .default_value("centre"));
   s.add(table("phases.inclusions",
               "Inclusions, one [[phases.inclusions]] table each; a particle whose centre is "
               "inside belongs to its material; inclusions must not overlap"));
@@ -416,6 +421,7 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
                                                 {"arithmetic", StiffnessMixing::arithmetic},
                                                 {"matrix", StiffnessMixing::matrix},
                                                 {"geometric", StiffnessMixing::geometric}});
+  s.phase_by_volume = c.string("phases.assignment") == "volume";
   s.mixing.cte = choose<CteMixing>(c, "phases.mixing.cte",
                                    {{"series", CteMixing::series},
                                     {"arithmetic", CteMixing::arithmetic},

@@ -31,6 +31,7 @@ struct RunSettings {
   // Materials in phase order: [0] is phases.default (the matrix), then those of the inclusions.
   std::vector<Material> materials;
   std::vector<Inclusion> inclusions;
+  bool phase_by_volume = false;  // phases.assignment = "volume": each inclusion holds its geometric volume
   MixingRules mixing;
   // materials.NAME.calibration = "auto": the micro parameters of these materials (indices into
   // `materials`, each with its macro targets) come from `file` when it matches this packing and

@@ -28,6 +28,23 @@ bool Shape::contains(const Vec3& x) const {
   return false;
 }
 
+double Shape::signed_distance(const Vec3& x) const {
+  switch (kind) {
+    case ShapeKind::sphere:
+      return (x - centre).norm() - radius;
+    case ShapeKind::cylinder: {
+      const Vec3 d = x - centre;
+      return (d - d.dot(axis) * axis).norm() - radius;
+    }
+    case ShapeKind::box: {
+      const Vec3 q = ((x - box.lo).cwiseMin(box.hi - x)).eval();  // >= 0 inside, per axis
+      if ((q.array() >= 0).all()) return -q.minCoeff();
+      return (-q.cwiseMin(0.0)).norm();
+    }
+  }
+  return 0;
+}
+
 namespace {
 
 // Where |w + t d|^2 <= r^2 along the line (w the start relative to the centre, both reduced to
@@ -95,6 +112,32 @@ std::vector<std::uint8_t> assign_phases(const Packing& packing, const std::vecto
       }
       owner[p] = static_cast<int>(k);
       phase[p] = inc.phase;
+    }
+  }
+  return phase;
+}
+
+std::vector<std::uint8_t> assign_phases_by_volume(const Packing& packing, const std::vector<Inclusion>& inclusions,
+                                                  std::uint8_t default_phase) {
+  std::vector<std::uint8_t> phase = assign_phases(packing, inclusions, default_phase);  // checks the overlaps
+  std::fill(phase.begin(), phase.end(), default_phase);
+  const double solid = packing.solid_volume();
+  for (const Inclusion& inc : inclusions) {
+    const double target = geometric_volume_fraction(inc.shape, packing.box).value * solid;
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t p = 0; p < packing.size(); ++p)
+      order.emplace_back(inc.shape.signed_distance(packing.centre[p]), p);
+    std::sort(order.begin(), order.end());
+    double held = 0;
+    for (const auto& [distance, p] : order) {
+      const double v = 4.0 / 3.0 * pi * std::pow(packing.radius[p], 3);
+      if (held + 0.5 * v > target) break;  // the particle that straddles the target: the nearer side
+      if (phase[p] != default_phase)
+        throw UserError(fmt::format("phases.assignment = \"volume\": inclusion {} reaches particle {}, which another "
+                                    "inclusion holds (inclusions too close for their volume to be met)",
+                                    inc.name, p));
+      phase[p] = inc.phase;
+      held += v;
     }
   }
   return phase;

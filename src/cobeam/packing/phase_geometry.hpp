@@ -25,6 +25,8 @@ struct Shape {
   Box box;                        // box: lo, hi, m
 
   bool contains(const Vec3& x) const;
+  /// Distance from x to the shape's surface, negative inside (m).
+  double signed_distance(const Vec3& x) const;
   /// The interval [t_in, t_out] of the line a + t (b - a) inside the shape (closed, convex: one
   /// interval), not clipped to [0, 1]; empty when the line misses it. b != a.
   std::optional<std::pair<double, double>> chord(const Vec3& a, const Vec3& b) const;
@@ -42,6 +44,14 @@ struct Inclusion {
 /// centre. Throws UserError when a centre lies in two inclusions (they overlap).
 std::vector<std::uint8_t> assign_phases(const Packing& packing, const std::vector<Inclusion>& inclusions,
                                         std::uint8_t default_phase = 0);
+
+/// Phase of each packing particle such that each inclusion's particles hold the inclusion's
+/// geometric share of the particle volume: the particles nearest the inside of its surface (by the
+/// signed distance of their centres, ties by index) until their volume reaches that share of the
+/// particles' volume in the box. Only particles at the surface differ from assign_phases. UserError
+/// when the inclusions overlap.
+std::vector<std::uint8_t> assign_phases_by_volume(const Packing& packing, const std::vector<Inclusion>& inclusions,
+                                                  std::uint8_t default_phase = 0);
 
 /// Volume of shape ∩ box over the box volume: exact for a box, for a sphere inside the box and for
 /// a box-aligned cylinder whose cross-section lies inside the box; otherwise a midpoint-rule

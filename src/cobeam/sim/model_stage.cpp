@@ -67,7 +67,9 @@ RunModel build_run_model(const RunSettings& s) {
   r.build = model_build_options(r.packing, s.bonding, s.correct_density_for_packing_fraction, s.density_scale);
   r.build.mixing = s.mixing;
   r.build.inclusions = s.inclusions;
-  r.model = build_model(r.packing, s.materials, assign_phases(r.packing, s.inclusions), r.build);
+  const std::vector<std::uint8_t> phases =
+      s.phase_by_volume ? assign_phases_by_volume(r.packing, s.inclusions) : assign_phases(r.packing, s.inclusions);
+  r.model = build_model(r.packing, s.materials, phases, r.build);
   r.phases = phase_report(r.model, s);
   r.stats = bonding_stats(r.model);
   const Packing& packing = r.packing;
