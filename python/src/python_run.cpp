@@ -89,22 +89,19 @@ void run_in_folder(Work&& work, py::object callback, double interval) {
   auto progress = std::make_shared<PythonProgress>(std::move(callback), interval);
   CaseRunOptions options;
   options.progress = [progress](const ProgressReport& r) { (*progress)(r); };
+  const log::RunLog run_log;
   try {
-    const log::RunLog run_log;
-    try {
-      py::gil_scoped_release release;
-      work(options);
-    } catch (const RunInterrupted& e) {
-      log::record(std::string("stopped: ") + e.what());
-      progress->raise_kept();
-      throw;
-    } catch (const StopRequested&) {
-      log::record("stopped: by the Python side");
-    } catch (const std::exception& e) {
-      log::record(std::string("error: ") + e.what());
-      throw;
-    }
+    py::gil_scoped_release release;
+    work(options);
+  } catch (const RunInterrupted& e) {
+    log::record(std::string("stopped: ") + e.what());
+    progress->raise_kept();  // the callback's error or Ctrl-C caught on the Python side, if either stopped it
+    throw;
   } catch (const StopRequested&) {
+    log::record("stopped: by the Python side");
+  } catch (const std::exception& e) {
+    log::record(std::string("error: ") + e.what());
+    throw;
   }
   progress->raise_kept();
 }
