@@ -55,12 +55,12 @@ void apply_common_options(const RunArgs& a) {
 }
 
 // One run of the case with these overrides into out_dir, as `run` does it. resumable: it records
-// its origin and writes checkpoints; resume: it continues the folder's checkpoint.
+// its origin and writes checkpoints.
 cobeam::RunResults simulate_case(const RunArgs& a, const std::vector<std::string>& overrides,
-                                 const std::string& out_dir, bool resumable = false, bool resume = false) {
+                                 const std::string& out_dir, bool resumable = false) {
   cobeam::CaseRunOptions options;
   options.max_steps = a.max_steps, options.stop_at_step = a.stop_at_step;
-  options.resumable = resumable, options.resume = resume;
+  options.resumable = resumable;
   return cobeam::run_case_file(a.case_file, overrides, out_dir, options);
 }
 
@@ -94,32 +94,27 @@ void print_results(const cobeam::RunResults& r, const std::string& out) {
 }
 
 // A resumable run (or its resumption) with its run.log: the results, or exit 4 when it was stopped.
-int run_logged(const RunArgs& a, const std::vector<std::string>& overrides, bool resume) {
-  const cobeam::log::RunLog run_log;  // DIR/run.log, once the run has its folder
+template <class Work>
+int run_logged(Work&& work, const std::string& out) {
   try {
-    print_results(simulate_case(a, overrides, a.out, true, resume), a.out);
+    print_results(cobeam::run_with_log(work), out);
   } catch (const cobeam::RunInterrupted& e) {
-    cobeam::log::record(std::string("stopped: ") + e.what());
-    return report_interrupted(e, a.out);
-  } catch (const std::exception& e) {
-    cobeam::log::record(std::string("error: ") + e.what());
-    throw;
+    return report_interrupted(e, out);
   }
   return 0;
 }
 
 int run_command(const RunArgs& a) {
   apply_common_options(a);
-  return run_logged(a, a.overrides, false);
+  return run_logged([&] { return simulate_case(a, a.overrides, a.out, true); }, a.out);
 }
 
 // Continues the run in `a.out` from its checkpoint, with the case and options it was started with.
-int resume_command(RunArgs a) {
+int resume_command(const RunArgs& a) {
   apply_common_options(a);
-  const cobeam::RunOrigin origin = cobeam::read_run_origin(a.out);
-  a.case_file = origin.case_file.string();
-  a.max_steps = origin.max_steps;
-  return run_logged(a, origin.overrides, true);
+  cobeam::CaseRunOptions options;
+  options.stop_at_step = a.stop_at_step;
+  return run_logged([&] { return cobeam::resume_case_run(a.out, options); }, a.out);
 }
 
 int sweep_command(const RunArgs& a, const std::string& param, const std::string& values) {

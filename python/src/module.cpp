@@ -31,15 +31,13 @@ constexpr const char* kDictCaseName = "case (dict)";
 // names), or also the cross-field checks and the translation a run does (full).
 config::Config read_case(const std::optional<std::string>& file, const std::optional<std::string>& text,
                          const std::vector<std::string>& overrides, bool full) {
-  try {
+  return as_case_error([&] {
     if (full)
       return file ? io::read_run_case(*file, overrides).config
                   : io::read_run_case_string(*text, kDictCaseName, overrides).config;
     return file ? config::parse_case_file(*file, io::run_case_schema(), overrides)
                 : config::parse_case_string(*text, kDictCaseName, io::run_case_schema(), overrides);
-  } catch (const UserError& e) {
-    throw CaseError(e.what());
-  }
+  });
 }
 
 // The case as a file that reads the same from any folder: every path relative to the case file
@@ -100,13 +98,7 @@ PYBIND11_MODULE(_cobeam, m) {
       "The case as given (or with every default applied), as JSON text; CaseError lists every problem");
   m.def(
       "toml_document",
-      [](const std::string& json) {
-        try {
-          return toml_document(nlohmann::json::parse(json));
-        } catch (const cobeam::UserError& e) {
-          throw CaseError(e.what());
-        }
-      },
+      [](const std::string& json) { return as_case_error([&] { return toml_document(nlohmann::json::parse(json)); }); },
       "TOML text of a case given as JSON text");
   m.def(
       "toml_literal", [](const std::string& json) { return toml_literal(nlohmann::json::parse(json)); },

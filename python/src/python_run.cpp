@@ -89,31 +89,21 @@ void run_in_folder(Work&& work, py::object callback, double interval) {
   auto progress = std::make_shared<PythonProgress>(std::move(callback), interval);
   CaseRunOptions options;
   options.progress = [progress](const ProgressReport& r) { (*progress)(r); };
-  const log::RunLog run_log;
   try {
-    py::gil_scoped_release release;
-    work(options);
-  } catch (const RunInterrupted& e) {
-    log::record(std::string("stopped: ") + e.what());
+    run_with_log([&] {
+      py::gil_scoped_release release;
+      try {
+        return work(options);
+      } catch (const StopRequested&) {
+        log::record("stopped: by the Python side");
+        return RunResults{};
+      }
+    });
+  } catch (const RunInterrupted&) {
     progress->raise_kept();  // the callback's error or Ctrl-C caught on the Python side, if either stopped it
-    throw;
-  } catch (const StopRequested&) {
-    log::record("stopped: by the Python side");
-  } catch (const std::exception& e) {
-    log::record(std::string("error: ") + e.what());
     throw;
   }
   progress->raise_kept();
-}
-
-// A case reader's UserError as the CaseError it is.
-template <class Read>
-auto as_case_error(Read&& read) {
-  try {
-    return read();
-  } catch (const UserError& e) {
-    throw CaseError(e.what());
-  }
 }
 
 py::tuple packing_arrays(const Packing& p) {
@@ -174,7 +164,7 @@ void bind_runs(py::module_& m) {
         run_in_folder(
             [&](CaseRunOptions o) {
               o.max_steps = max_steps, o.stop_at_step = stop_at_step, o.resumable = true;
-              run_case_file(file, overrides, out, o);
+              return run_case_file(file, overrides, out, o);
             },
             std::move(progress), interval);
       },
@@ -188,7 +178,7 @@ void bind_runs(py::module_& m) {
         run_in_folder(
             [&](CaseRunOptions o) {
               o.stop_at_step = stop_at_step;
-              resume_case_run(out, o);
+              return resume_case_run(out, o);
             },
             std::move(progress), interval);
       },

@@ -14,6 +14,16 @@ class CaseError : public UserError {
   using UserError::UserError;
 };
 
+/// `read()` (a case reader), its UserError thrown on as the CaseError it is.
+template <class Read>
+auto as_case_error(Read&& read) {
+  try {
+    return read();
+  } catch (const UserError& e) {
+    throw CaseError(e.what());
+  }
+}
+
 void bind_runs(pybind11::module_& m);
 
 }  // namespace cobeam::python

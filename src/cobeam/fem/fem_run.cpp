@@ -216,17 +216,18 @@ double estimated_diameter(const json& resolved, const Box& box) {
 }
 
 // One mesh size: meshes, solves and measures in `dir`; the values of summary.json that depend on it.
-// The axial and transverse CTE relative to the matrix's, for the first inclusion along an axis,
-// under the keys `prefix`cte_axial_relative and ..._transverse_relative.
-void add_fibre_ratios(json& j, const Case& c, const Vec3& cte, const std::string& suffix) {
+// The axis (0-2) of the first inclusion along a box axis, the fibre's, or -1 without one.
+int fibre_axis(const Case& c) {
   for (const Inclusion& inc : c.inclusions)
-    if (const int a = inc.shape.aligned_axis(); a >= 0) {
-      const double alpha = c.phases[0].cte;
-      j["axial_axis"] = std::string(1, "xyz"[a]);
-      j["cte_axial_relative" + suffix] = cte[a] / alpha;
-      j["cte_transverse_relative" + suffix] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
-      return;
-    }
+    if (const int a = inc.shape.aligned_axis(); a >= 0) return a;
+  return -1;
+}
+
+// The CTE along the fibre's axis `a` and across it, relative to the matrix's.
+void add_fibre_ratios(json& j, const Case& c, const Vec3& cte, int a) {
+  const double alpha = c.phases[0].cte;
+  j["cte_axial_relative"] = cte[a] / alpha;
+  j["cte_transverse_relative"] = 0.5 * (cte[(a + 1) % 3] + cte[(a + 2) % 3]) / alpha;
 }
 
 json solve_level(const Case& c, const RunSettings& s, double h, int order, double diameter,
@@ -250,13 +251,16 @@ json solve_level(const Case& c, const RunSettings& s, double h, int order, doubl
   Vec3 cte;
   for (int a = 0; a < 3; ++a) cte[a] = (u[2 * a + 1] - u[2 * a]) / (size[a] * c.temperature_change);
   j["cte"] = {{"x", cte.x()}, {"y", cte.y()}, {"z", cte.z()}};
-  add_fibre_ratios(j, c, cte, "");
+  const int axis = fibre_axis(c);
+  if (axis >= 0) {
+    j["axial_axis"] = std::string(1, "xyz"[axis]);
+    add_fibre_ratios(j, c, cte, axis);
+  }
   if (gauge) {
     const Vec3 g = gauge_cte(mesh, r, c, *gauge);
     j["at_gauge"]["gauge_length"] = {gauge->x(), gauge->y(), gauge->z()};
     j["at_gauge"]["cte"] = {{"x", g.x()}, {"y", g.y()}, {"z", g.z()}};
-    add_fibre_ratios(j["at_gauge"], c, g, "");
-    j["at_gauge"].erase("axial_axis");
+    if (axis >= 0) add_fibre_ratios(j["at_gauge"], c, g, axis);
   }
   for (const ProbeSettings& p : s.probes)
     j["probes"][p.name] = probe_json(mesh, r, p.position, p.radius_diameters * diameter);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cobeam/core/error.hpp"
+#include "cobeam/core/log.hpp"
 #include "cobeam/core/progress.hpp"
 #include "cobeam/io/run_results.hpp"
 
@@ -25,5 +27,22 @@ RunResults run_case_file(const std::string& case_file, const std::vector<std::st
 
 /// Continues the stopped run in `out_dir` with the case and options it was started with.
 RunResults resume_case_run(const std::filesystem::path& out_dir, CaseRunOptions options = {});
+
+/// `work` (one of the two above) with the run's DIR/run.log kept (core/log's RunLog), whose last
+/// line says how it ended: "stopped: ..." after a RunInterrupted, "error: ..." after any other
+/// exception; both are thrown on.
+template <class Work>
+RunResults run_with_log(Work&& work) {
+  const log::RunLog run_log;
+  try {
+    return work();
+  } catch (const RunInterrupted& e) {
+    log::record(std::string("stopped: ") + e.what());
+    throw;
+  } catch (const std::exception& e) {
+    log::record(std::string("error: ") + e.what());
+    throw;
+  }
+}
 
 }  // namespace cobeam

@@ -92,7 +92,7 @@ EnergyResult energy_result(double initial, const EnergyLedger& ledger, double el
 class ExplicitLoop {
  public:
   ExplicitLoop(const RunSettings& s, Model& m, RunBoundary& b, RunOutputs& out, VerletIntegrator& integrator,
-               DamageProcess* damage, Checkpointer* checkpoints, const ProgressHook* hook)
+               DamageProcess* damage, Checkpointer* checkpoints, const ProgressHook& hook)
       : s_(s), model_(m), boundary_(b), outputs_(out), integrator_(integrator), damage_(damage),
         checkpoints_(checkpoints), hook_(hook) {}
 
@@ -118,7 +118,7 @@ class ExplicitLoop {
       if (shown) observe_and_write(step, steps, o, e);
       if (checkpoint) write_checkpoint(step, o, e);
       progress.update(step, integrator_.time());
-      if (hook_) (*hook_)({"explicit", step, steps, integrator_.time()});
+      if (hook_) hook_({"explicit", step, steps, integrator_.time()});
     }
     for (const auto& [name, seconds] : outputs_.seconds())
       (name == "series" ? e.series_seconds : e.frame_seconds) += seconds;
@@ -205,7 +205,7 @@ class ExplicitLoop {
   VerletIntegrator& integrator_;
   DamageProcess* damage_;
   Checkpointer* checkpoints_;
-  const ProgressHook* hook_;
+  const ProgressHook& hook_;
   double initial_energy_ = 0;
   DamageCounts logged_{};
 };

@@ -19,7 +19,7 @@ struct ExplicitContext {
   std::filesystem::path out;               // the run folder (the damage files, the checkpoints)
   std::optional<std::uint64_t> case_hash;  // with it the run writes checkpoints (sim/checkpoint.hpp)
   bool resume = false;                     // from the folder's checkpoint, not from the start
-  const ProgressHook* progress = nullptr;  // called after every step
+  ProgressHook progress;                   // called after every step, when set
 };
 
 /// dt from the critical estimate (or the case's, refused above the estimate unless allowed) and

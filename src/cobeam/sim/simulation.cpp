@@ -61,7 +61,7 @@ void check_resumable(const RunSettings& s, const RunContext& context) {
 }
 
 ExplicitContext explicit_context(const RunContext& context) {
-  ExplicitContext e{context.out_dir, std::nullopt, context.resume, context.progress ? &context.progress : nullptr};
+  ExplicitContext e{context.out_dir, std::nullopt, context.resume, context.progress};
   if (context.origin) e.case_hash = case_hash(context.resolved_case);
   return e;
 }
@@ -79,8 +79,7 @@ RunResults run_simulation(const RunSettings& s, const RunContext& context) {
   RunOutputs outputs(context.out_dir, s, built.model, context.resume);
   const std::size_t rss_before_loop = log_memory(built);
   SolveOutcome outcome = s.solver == SolverKind::static_equilibrium
-                             ? solve_static_increments(s, built.model, boundary, outputs,
-                                                       context.progress ? &context.progress : nullptr)
+                             ? solve_static_increments(s, built.model, boundary, outputs, context.progress)
                              : solve_explicit(s, built.model, boundary, outputs, *plan, explicit_context(context));
   RunResults results = collect_results(s, built, boundary, std::move(outcome));
   outputs.record(results);  // what the writers wrote (the slice's plane)

@@ -47,7 +47,7 @@ void write_state(const RunSettings& s, const Model& model, const RunBoundary& bo
 }  // namespace
 
 SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs,
-                                     const ProgressHook* progress) {
+                                     const ProgressHook& progress) {
   const auto start = std::chrono::steady_clock::now();
   const auto temperature = make_temperature_source(s, model, boundary.layers);
   const double end = s.static_solver.load_time.value_or(final_load_time(s, *temperature));
@@ -79,7 +79,7 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
         r.setup_seconds, r.solve_seconds);
     check_converged(r, k, s.static_solver.options);
     o.static_run->increments.push_back({o.time, o.temperature_change, r});
-    if (progress) (*progress)({"static", k, increments, o.time});
+    if (progress) progress({"static", k, increments, o.time});
   }
   o.steps = increments;
   o.cte = macro_cte(o.faces, o.temperature_change);

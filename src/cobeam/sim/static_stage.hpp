@@ -10,9 +10,9 @@
 
 namespace cobeam {
 
-/// Throws UserError when an increment does not converge; `progress`, if given, hears after each
+/// Throws UserError when an increment does not converge; `progress`, when set, hears after each
 /// increment (and may throw to stop the run).
 SolveOutcome solve_static_increments(const RunSettings& settings, Model& model, RunBoundary& boundary,
-                                     RunOutputs& outputs, const ProgressHook* progress = nullptr);
+                                     RunOutputs& outputs, const ProgressHook& progress = {});
 
 }  // namespace cobeam
