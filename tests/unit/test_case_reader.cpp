@@ -158,5 +158,47 @@ TEST(CaseReader, OverridesGoThroughTheSameValidation) {
   EXPECT_NE(e.find("dynamics.safety_factor"), std::string::npos) << e;
 }
 
+// A periodic cell (docs/theory/periodic_cell.md): what it runs with, each refusal naming its key.
+const std::string kPeriodic = R"(solver = "static"
+[packing]
+source = "lubachevsky_stillinger"
+periodic = "xyz"
+[packing.ls]
+particles = 500
+
+[materials.silica]
+density = 2200.0
+youngs_modulus_micro = 220e9
+radius_ratio = 0.722
+cte = 2.25e-5
+
+[phases]
+default = "silica"
+
+[temperature]
+ramp_to = 10.0
+ramp_time = 5e-5
+)";
+
+TEST(CaseReader, PeriodicCellTranslates) {
+  const io::RunCase rc = io::read_run_case_string(kPeriodic, "case.toml");
+  EXPECT_TRUE(rc.settings.packing.common.periodic[0] && rc.settings.packing.common.periodic[1] &&
+              rc.settings.packing.common.periodic[2]);
+  const std::string with_x_only = error_of(replace(kPeriodic, "periodic = \"xyz\"", "periodic = \"x\""));
+  EXPECT_NE(with_x_only.find("case.toml:4"), std::string::npos) << with_x_only;  // LS packs all three or none
+  EXPECT_NE(with_x_only.find("\"xyz\""), std::string::npos) << with_x_only;
+}
+
+TEST(CaseReader, PeriodicCellRefusesWhatNeedsFaces) {
+  const std::string explicit_solver = error_of(replace(kPeriodic, "solver = \"static\"", "solver = \"explicit\""));
+  EXPECT_NE(explicit_solver.find("case.toml:1"), std::string::npos) << explicit_solver;
+  EXPECT_NE(explicit_solver.find("needs solver = \"static\""), std::string::npos) << explicit_solver;
+  const std::string face = error_of(kPeriodic + "[boundary.y_min]\ntype = \"symmetric\"\n");
+  EXPECT_NE(face.find("boundary.y_min"), std::string::npos) << face;
+  EXPECT_NE(face.find("repeats along y"), std::string::npos) << face;
+  const std::string jittered = error_of(replace(kPeriodic, "lubachevsky_stillinger", "jittered"));
+  EXPECT_NE(jittered.find("packing.periodic"), std::string::npos) << jittered;
+}
+
 }  // namespace
 }  // namespace cobeam

@@ -21,7 +21,7 @@ std::vector<double> rankine_strengths(const Model& m, const BondFailureSettings&
 
 double peak_fibre_stress(const Particles& p, const Bonds& b, std::size_t k) {
   const double pi = 3.14159265358979323846;
-  const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
+  const Vec3 d = bond_chord(p, b, k);
   const Vec3 n = d / d.norm();
   const double a = b.section_radius[k];
   const double area = pi * a * a;

@@ -429,6 +429,36 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
                                     {"geometric", CteMixing::geometric}});
 }
 
+// What a periodic cell (packing.periodic) runs with: the static solver (the cell's stretch is an
+// unknown of its equilibrium), no face condition on a periodic axis (there is no face), and
+// neither heat conduction nor a calibration on the cell (both read the faces).
+void check_periodic_cell(const Config& c, const RunSettings& s, Problems& problems) {
+  const PeriodicAxes& periodic = s.packing.common.periodic;
+  if (!any_periodic(periodic)) return;
+  const std::string axes = c.string("packing.periodic");
+  if (s.solver != SolverKind::static_equilibrium)
+    problems.add(c.where("solver"), "solver",
+                 fmt::format("a periodic cell (packing.periodic = \"{}\") needs solver = \"static\": the cell's "
+                             "stretch under zero mean stress is found with the particles' equilibrium",
+                             axes));
+  for (std::size_t f = 0; f < 6; ++f) {
+    const std::string key = "boundary." + std::string(face_names[f]);
+    if (periodic[static_cast<std::size_t>(face_axis(static_cast<int>(f)))] && c.has(key))
+      problems.add(c.where(key), key,
+                   fmt::format("the box repeats along {} (packing.periodic = \"{}\"): that face has no condition",
+                               static_cast<char>('x' + face_axis(static_cast<int>(f))), axes));
+  }
+  if (s.heat_conduction)
+    problems.add(c.where("temperature.source"), "temperature.source",
+                 "heat conduction in a periodic cell is not available: give the temperature field by a table or a "
+                 "ramp");
+  if (s.auto_calibration.enabled())
+    problems.add(c.where("calibration"), "calibration",
+                 "a periodic cell is not calibrated on itself (the tensile test pulls on faces): calibrate a walled "
+                 "case of the same packing statistics and give its micro parameters (youngs_modulus_micro, "
+                 "radius_ratio)");
+}
+
 RunSettings translate(const Config& c) {
   Problems problems(c.file());
   RunSettings s;
@@ -496,6 +526,7 @@ RunSettings translate(const Config& c) {
     problems.add(c.where("damage"), "damage",
                  "damage needs solver = \"explicit\": removals, failures and softening springs change the system "
                  "during the loading");
+  check_periodic_cell(c, s, problems);
   problems.throw_if_any();
   return s;
 }
@@ -504,6 +535,10 @@ CalibrationSettings translate_calibration(const Config& c) {
   Problems problems(c.file());
   CalibrationSettings s;
   s.packing = read_packing_settings(c, problems);
+  if (any_periodic(s.packing.common.periodic))
+    problems.add(c.where("packing.periodic"), "packing.periodic",
+                 "the tensile tests of a calibration pull on the box's faces: calibrate on a walled packing "
+                 "(packing.periodic = \"none\")");
   s.bonding = read_bonding(c, problems);
   s.correct_density_for_packing_fraction = c.boolean("dynamics.correct_density_for_packing_fraction");
   for (const std::string& name : c.names("materials")) {

@@ -100,7 +100,7 @@ class FrameWriter final : public OutputWriter {
       lines_[k] = {b.i[k], b.j[k]};
       kind_[k] = static_cast<std::uint8_t>(b.law[k] + 1);
       broken_[k] = b.broken[k];
-      const Vec3 d = m.particles.position[b.j[k]] - m.particles.position[b.i[k]];
+      const Vec3 d = bond_chord(m.particles, b, k);
       force_[k] = b.force_on_i[k].norm();
       normal_force_[k] = d.norm() > 0 ? b.force_on_i[k].dot(d) / d.norm() : 0.0;  // on i, toward j: tension
       if (b.broken[k]) damage_[k] = 1.0;

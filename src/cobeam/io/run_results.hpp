@@ -81,7 +81,20 @@ struct DamageResult {
 struct StaticIncrement {
   double time = 0;                // s
   double temperature_change = 0;  // K (mean of the field)
-  StaticResult solve;
+  StaticResult solve;             // a periodic cell's: its last particle equilibrium
+  // Periodic cells: the particle equilibria this increment took, all their Newton and CG
+  // iterations, and the mean stress left (a fraction of the load's stress scale).
+  int cell_solves = 0, cell_newton_iterations = 0, cell_linear_iterations = 0;
+  double cell_stress_residual = 0;
+};
+
+/// A periodic cell's run (solver/periodic_cell_solver.hpp): its stretch under zero mean stress.
+struct CellResult {
+  PeriodicAxes periodic{};
+  Vec3 strain = Vec3::Zero();       // normal strain of the cell at the end
+  Vec3 mean_stress = Vec3::Zero();  // Pa, at the end (zero but round-off on periodic axes)
+  Mat3 stiffness = Mat3::Identity();  // d sigma_a / d strain_b, Pa, over the periodic axes
+  int setup_solves = 0;
 };
 
 struct StaticRun {
@@ -131,6 +144,7 @@ struct RunResults {
   Vec3 gauge_length = Vec3::Zero();  // m
   std::optional<StaticRun> static_run;
   std::optional<ExplicitRun> explicit_run;
+  std::optional<CellResult> cell;  // periodic cells
   std::int64_t steps = 0;     // explicit steps or static increments
   double simulated_time = 0;  // s
   int threads = 1;

@@ -131,10 +131,30 @@ json static_json(const StaticRun& s) {
                                {"solve_seconds", r.solve_seconds},
                                {"matrix_bytes", r.matrix_bytes},
                                {"preconditioner_bytes", r.preconditioner_bytes}});
+    if (inc.cell_solves > 0) {
+      json& last = j["increments"].back();
+      last["cell_solves"] = inc.cell_solves;
+      last["cell_newton_iterations"] = inc.cell_newton_iterations;
+      last["cell_linear_iterations"] = inc.cell_linear_iterations;
+      last["cell_stress_residual"] = inc.cell_stress_residual;
+    }
   }
   j["solver"] = "static";
   j["residual_tolerance"] = s.residual_tolerance;
   return j;
+}
+
+json cell_json(const CellResult& c) {
+  std::string axes;
+  for (int a = 0; a < 3; ++a)
+    if (c.periodic[static_cast<std::size_t>(a)]) axes += static_cast<char>('x' + a);
+  json stiffness = json::array();
+  for (int a = 0; a < 3; ++a) stiffness.push_back({c.stiffness(a, 0), c.stiffness(a, 1), c.stiffness(a, 2)});
+  return {{"periodic", axes},
+          {"strain", vec_json(c.strain)},
+          {"mean_stress", vec_json(c.mean_stress)},
+          {"stiffness", stiffness},
+          {"setup_solves", c.setup_solves}};
 }
 
 // The explicit run's keys sit at the top level of summary.json.
@@ -282,6 +302,7 @@ json summary_json(const RunResults& r) {
     summary["static"] = static_json(*r.static_run);
     summary["increments"] = r.steps;
   }
+  if (r.cell) summary["periodic_cell"] = cell_json(*r.cell);
   if (r.explicit_run) {
     summary["solver"] = "explicit";
     add_explicit(summary, *r.explicit_run, r);

@@ -2,25 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cobeam/core/parallel.hpp"
 
 namespace cobeam {
 
 namespace {
-double wall_distance(const Box& box, const Vec3& x) { return std::min((x - box.lo).minCoeff(), (box.hi - x).minCoeff()); }
+// Distance to the nearest face that is a surface (a periodic cell's faces on its periodic axes are not).
+double wall_distance(const Box& box, const PeriodicCell& cell, const Vec3& x) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+    if (!cell.periodic[static_cast<std::size_t>(a)]) d = std::min({d, x[a] - box.lo[a], box.hi[a] - x[a]});
+  return d;
+}
 }  // namespace
 
 LayeredPackingFraction layered_packing_fraction(const Model& m) {
   const Particles& p = m.particles;
   LayeredPackingFraction out;
   out.depth = 2.0 * p.mean_radius();
-  const Vec3 inner = (m.box.hi - m.box.lo).array() - 2.0 * out.depth;
+  Vec3 inner = (m.box.hi - m.box.lo).array() - 2.0 * out.depth;
+  for (int a = 0; a < 3; ++a)
+    if (m.cell.periodic[static_cast<std::size_t>(a)]) inner[a] = m.box.size()[a];  // no surface layer there
   const double bulk_region = (inner.array() > 0).all() ? inner.prod() : 0.0;
   const double surface_region = m.box.volume() - bulk_region;
   double bulk_solid = 0, surface_solid = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    (wall_distance(m.box, p.initial_position[i]) < out.depth ? surface_solid : bulk_solid) += std::pow(p.radius[i], 3);
+    (wall_distance(m.box, m.cell, p.initial_position[i]) < out.depth ? surface_solid : bulk_solid) += std::pow(p.radius[i], 3);
   const double to_volume = 4.0 / 3.0 * 3.14159265358979323846;
   out.bulk = bulk_region > 0 ? to_volume * bulk_solid / bulk_region : m.packing_fraction;
   out.surface = surface_region > 0 ? to_volume * surface_solid / surface_region : m.packing_fraction;
@@ -33,7 +42,7 @@ std::vector<double> particle_packing_fraction(const Model& m, StressVolume volum
   if (volume == StressVolume::sample) return phi;
   const LayeredPackingFraction layers = layered_packing_fraction(m);
   for (std::size_t i = 0; i < p.size(); ++i)
-    phi[i] = wall_distance(m.box, p.initial_position[i]) < layers.depth ? layers.surface : layers.bulk;
+    phi[i] = wall_distance(m.box, m.cell, p.initial_position[i]) < layers.depth ? layers.surface : layers.bulk;
   return phi;
 }
 
@@ -46,7 +55,7 @@ ParticleStress zhou_particle_stress(const Model& m, StressVolume volume_rule) {
 #pragma omp parallel for schedule(static) if (n_bonds >= parallel_min_items())
   for (std::ptrdiff_t k = 0; k < n_bonds; ++k) {
     if (b.broken[k]) continue;
-    const Vec3 r = p.position[b.j[k]] - p.position[b.i[k]];
+    const Vec3 r = bond_chord(p, b, k);
     dyad[k] = sym(r * b.force_on_i[k].transpose());
   }
   ParticleStress s;

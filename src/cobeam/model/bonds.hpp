@@ -2,6 +2,7 @@
 // Bonds (cohesive beams) as a structure of arrays, sorted by (i, j) with i < j, plus the per-bond
 // output buffers the kernel writes (one writer per bond, so no atomics) and the CSR incidence the
 // gather reads. Parameters that depend on both radii are stored per bond.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,6 +34,11 @@ struct Bonds {
   // Which law the bond follows (physics/bond_law.hpp): the beam, or the DDZM interface spring
   // (model/interface_springs.hpp). Each law's force pass writes its own bonds' slots below.
   std::vector<std::uint8_t> law;  // BondLaw
+  // Periodic cells only (model/periodic_cell.hpp; empty otherwise): the image of j that the bond
+  // reaches, in cell lengths per axis (-1, 0 or 1), and the chord's shift it gives at the cell's
+  // current size, image (.) L, m. A bond's chord is x_j - x_i + shift (bond_chord).
+  std::vector<std::array<std::int8_t, 3>> image;
+  std::vector<Vec3> shift;
 
   // Per-bond output buffers, written by the bond kernel each step.
   std::vector<Vec3> force_on_i;   // N; the force on j is its opposite

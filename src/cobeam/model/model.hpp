@@ -7,11 +7,13 @@
 #include "cobeam/model/interface_springs.hpp"
 #include "cobeam/model/material.hpp"
 #include "cobeam/model/particles.hpp"
+#include "cobeam/model/periodic_cell.hpp"
 
 namespace cobeam {
 
 struct Model {
-  Box box;
+  Box box;                          // the reference box (a periodic cell's unstretched size)
+  PeriodicCell cell;                // the axes along which the box repeats, and its stretch
   Particles particles;
   Bonds bonds;
   Incidence incidence;

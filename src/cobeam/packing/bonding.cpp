@@ -4,9 +4,12 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <tuple>
+
+#include <fmt/format.h>
 
 #include "cobeam/core/error.hpp"
-#include "cobeam/packing/cell_list.hpp"
+#include "cobeam/packing/pair_search.hpp"
 #include "cobeam/packing/locality_order.hpp"
 #include "cobeam/packing/packing_stats.hpp"
 #include "cobeam/packing/segment_phases.hpp"
@@ -99,6 +102,32 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
   return m;
 }
 
+// A bonded pair: j, or j's image `image` cell lengths away on the periodic axes.
+struct BondedPair {
+  std::uint32_t i, j;
+  ImageOffset image;
+};
+
+// Bonded pairs (i < j), in (i, j) order: centre distance to j or to its nearest image <= R_i + R_j
+// + tolerance.
+std::vector<BondedPair> bonded_pairs(const Packing& packing, double gap_tolerance) {
+  std::vector<BondedPair> pairs, partners;
+  std::size_t current = 0;
+  auto flush = [&]() {
+    std::sort(partners.begin(), partners.end(), [](const BondedPair& x, const BondedPair& y) {
+      return std::tie(x.j, x.image) < std::tie(y.j, y.image);
+    });
+    pairs.insert(pairs.end(), partners.begin(), partners.end());
+    partners.clear();
+  };
+  for_each_close_pair(packing, gap_tolerance, [&](std::size_t i, std::size_t j, double, const Vec3&, ImageOffset image) {
+    if (i != current) flush(), current = i;
+    partners.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j), image});
+  });
+  flush();
+  return pairs;
+}
+
 bool geometric(const MixingRules& rules) {
   return rules.stiffness == StiffnessMixing::geometric || rules.cte == CteMixing::geometric;
 }
@@ -125,27 +154,9 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
   COBEAM_VERIFY(options.gap_tolerance >= 0, "gap tolerance " << options.gap_tolerance);
   for (std::uint8_t ph : phase) COBEAM_VERIFY(ph < materials.size(), "phase " << int(ph));
 
-  // Bonded pairs (i < j), in (i, j) order: centre distance <= R_i + R_j + tolerance.
-  const double reach = 2.0 * packing.max_radius() + options.gap_tolerance;
-  const CellList cells(packing.centre, packing.box, reach);
-  std::vector<std::array<std::uint32_t, 2>> pairs;
-  std::vector<std::uint32_t> degree(n_in, 0), partners;
-  for (std::size_t i = 0; i < n_in; ++i) {
-    partners.clear();
-    cells.for_each_near(packing.centre[i], [&](std::size_t j) {
-      if (j <= i) return;
-      const double distance = (packing.centre[j] - packing.centre[i]).norm();
-      if (distance == 0) throw_coincident_centres(packing, i, j);
-      const double gap = distance - packing.radius[i] - packing.radius[j];
-      if (gap <= options.gap_tolerance) partners.push_back(static_cast<std::uint32_t>(j));
-    });
-    std::sort(partners.begin(), partners.end());
-    for (std::uint32_t j : partners) {
-      pairs.push_back({static_cast<std::uint32_t>(i), j});
-      ++degree[i];
-      ++degree[j];
-    }
-  }
+  const std::vector<BondedPair> pairs = bonded_pairs(packing, options.gap_tolerance);
+  std::vector<std::uint32_t> degree(n_in, 0);
+  for (const BondedPair& pair : pairs) ++degree[pair.i], ++degree[pair.j];
 
   // Unbonded particles are not part of the solid: they would float in place and bias face means.
   std::vector<std::uint32_t> new_id(n_in, 0);
@@ -154,14 +165,25 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     if (degree[k] > 0 || !options.drop_unbonded) kept.push_back(k);
   if (options.locality_order) kept = morton_order(packing.centre, kept, packing.box);
   for (std::size_t k = 0; k < kept.size(); ++k) new_id[kept[k]] = static_cast<std::uint32_t>(k);
-  // Bonds in (i, j) order of the new ids, i < j, so the kernel also walks memory in order.
-  std::vector<std::array<std::uint32_t, 2>> bonded;
+  // Bonds in (i, j) order of the new ids, i < j, so the kernel also walks memory in order (a
+  // pair turned round sees the other's image from the other side).
+  std::vector<BondedPair> bonded;
   bonded.reserve(pairs.size());
-  for (const auto& [a, c] : pairs) bonded.push_back({std::min(new_id[a], new_id[c]), std::max(new_id[a], new_id[c])});
-  if (options.locality_order) std::sort(bonded.begin(), bonded.end());
+  for (const BondedPair& pair : pairs) {
+    const bool turned = new_id[pair.i] > new_id[pair.j];
+    BondedPair b{std::min(new_id[pair.i], new_id[pair.j]), std::max(new_id[pair.i], new_id[pair.j]), pair.image};
+    if (turned)
+      for (auto& n : b.image) n = static_cast<std::int8_t>(-n);
+    bonded.push_back(b);
+  }
+  if (options.locality_order)
+    std::sort(bonded.begin(), bonded.end(), [](const BondedPair& a, const BondedPair& b) {
+      return std::tie(a.i, a.j, a.image) < std::tie(b.i, b.j, b.image);
+    });
 
   Model m;
   m.box = packing.box;
+  m.cell.periodic = packing.periodic;
   m.materials = materials;
   m.packing_fraction = packing.packing_fraction();
   m.dropped_unbonded = n_in - kept.size();
@@ -175,7 +197,7 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
         (options.correct_density_for_packing_fraction ? mat.density / m.packing_fraction : mat.density) *
         options.density_scale;
     const double r = packing.radius[src];
-    p.position[k] = p.initial_position[k] = packing.centre[src];
+    p.position[k] = p.initial_position[k] = packing.centre[src];  // inside the box on a periodic axis
     p.radius[k] = r;
     p.mass[k] = density * 4.0 / 3.0 * pi * r * r * r;
     p.inertia[k] = 0.4 * p.mass[k] * r * r;
@@ -184,14 +206,16 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
 
   Bonds& b = m.bonds;
   b.reserve(bonded.size());  // push_back's doubling would leave up to twice the memory a 2 M model needs
-  for (const auto& [i, j] : bonded) {
-    const Vec3 d = p.position[j] - p.position[i];
+  const Vec3 cell = packing.box.size();
+  for (const auto& [i, j, image] : bonded) {
+    const Vec3 shift = Vec3(image[0], image[1], image[2]).cwiseProduct(cell);
+    const Vec3 d = p.position[j] + shift - p.position[i];
     const double length = d.norm();
     COBEAM_VERIFY(length > 0, "particles " << kept[i] << " and " << kept[j] << " of the packing coincide");
     const Vec3 n0 = d / length;
     std::optional<SegmentPhases> seg;
     if (geometric(options.mixing))
-      seg = segment_phases(options.inclusions, materials.size(), p.position[i], p.position[j],
+      seg = segment_phases(options.inclusions, materials.size(), p.position[i], p.position[i] + d,
                            p.radius[i] / (p.radius[i] + p.radius[j]));
     const BondMaterial bm = mix(materials, options.mixing, p.phase[i], p.phase[j], p.radius[i], p.radius[j],
                                 seg ? &*seg : nullptr);
@@ -212,7 +236,9 @@ Model build_model(const Packing& packing, const std::vector<Material>& materials
     b.axis.push_back(n0);
     b.broken.push_back(0);
     b.law.push_back(beam_law);
+    if (m.cell.any()) b.image.push_back(image);
   }
+  update_bond_shifts(b, cell);
   const std::size_t nb = b.size();
   b.force_on_i.assign(nb, Vec3::Zero());
   b.moment_on_i.assign(nb, Vec3::Zero());

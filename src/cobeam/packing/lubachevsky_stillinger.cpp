@@ -809,6 +809,7 @@ LsResult Engine::finish(double t_final, double s_final, LsResult::Stop stop, std
   r.radius_scale = s_final * ell_;
   Packing& p = r.packing;
   p.box = set_.box;
+  if (periodic_) p.periodic = {true, true, true};
   p.centre.assign(n_, Vec3::Zero());
   p.radius.assign(n_, 0.0);
   const Vec3 size = set_.box.size();

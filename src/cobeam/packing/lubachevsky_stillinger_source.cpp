@@ -1,4 +1,4 @@
-// The Lubachevsky-Stillinger generator (packing/lubachevsky_stillinger.hpp), in a walled box, with
+// The Lubachevsky-Stillinger generator (packing/lubachevsky_stillinger.hpp), in a walled or a periodic box, with
 // its progress in the log.
 #include <algorithm>
 
@@ -68,7 +68,9 @@ Component<PackingSourcePtr> lubachevsky_stillinger_source_component() {
             read_radius_keys(c, table + ".ls", ls);
             ls.growth_rate = c.real(table + ".ls.growth_rate");
             ls.jamming_pressure = c.real(table + ".ls.jamming_pressure");
-            ls.periodic = false;  // walled: the boundary conditions need flat faces
+            // Walled (the boundary conditions need flat faces), or periodic on all three axes
+            // (read_packing_settings refuses the rest).
+            ls.periodic = common.periodic[0] && common.periodic[1] && common.periodic[2];
             ls.box = common.box;
             ls.seed = common.seed;
             return std::make_shared<LubachevskyStillingerSource>(ls, common.progress);

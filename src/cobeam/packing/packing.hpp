@@ -7,6 +7,7 @@
 
 #include "cobeam/core/vec.hpp"
 #include "cobeam/model/box.hpp"
+#include "cobeam/model/periodic_cell.hpp"
 
 namespace cobeam {
 
@@ -14,6 +15,9 @@ struct Packing {
   Box box;
   std::vector<Vec3> centre;   // m
   std::vector<double> radius; // m
+  // Axes along which the box repeats (packing.periodic): bonding then joins spheres across those
+  // faces, to each other's nearest image. Not stored in packing files: the case says it.
+  PeriodicAxes periodic{};
   std::size_t size() const { return centre.size(); }
   double solid_volume() const;
   double packing_fraction() const { return solid_volume() / box.volume(); }

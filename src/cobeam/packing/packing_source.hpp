@@ -33,6 +33,7 @@ struct PackingCommon {
   Box box;
   std::uint64_t seed = 1;
   int sites_per_edge = 20;
+  PeriodicAxes periodic{};  // packing.periodic
   bool progress = true;  // output.progress, where the case has it: the generators' progress lines
 };
 

@@ -40,6 +40,10 @@ void declare_packing_keys(config::Schema& s) {
   s.add(integer("packing.sites_per_edge", "", "Lattice and jittered packings: lattice sites along x (sets the radius)")
             .default_value(20)
             .range(2, 400));
+  s.add(choice("packing.periodic", {"none", "x", "y", "z", "xy", "xz", "yz", "xyz"},
+               "Axes along which the box repeats (a periodic cell, docs/theory/periodic_cell.md): bonds join spheres across "
+               "those faces, and the static solver finds the cell's stretch under zero mean stress there")
+            .default_value("none"));
   s.add(integer("packing.seed", "", "Jittered, Lubachevsky-Stillinger and force-biased packings: random seed")
             .default_value(1)
             .min(0));
@@ -52,6 +56,8 @@ PackingCommon read_packing_common(const config::Config& c) {
   out.box.hi = Vec3(box[3], box[4], box[5]);
   out.seed = static_cast<std::uint64_t>(c.integer("packing.seed"));
   out.sites_per_edge = static_cast<int>(c.integer("packing.sites_per_edge"));
+  const std::string periodic = c.string("packing.periodic");
+  for (int a = 0; a < 3; ++a) out.periodic[static_cast<std::size_t>(a)] = periodic.find(char('x' + a)) != std::string::npos;
   // A calibration or pack case has no [output] table: it always reports.
   out.progress = c.schema().find("output.progress") == nullptr || c.boolean("output.progress");
   return out;
@@ -71,6 +77,14 @@ PackingSettings read_packing_settings(const config::Config& c, config::Problems&
   if (s.source_name != "file" && c.has("packing.file"))
     problems.add(c.where("packing.file"), "packing.file",
                  fmt::format("packing.file is only read when packing.source = \"file\" (it is \"{}\")", s.source_name));
+  const bool all_periodic = s.common.periodic[0] && s.common.periodic[1] && s.common.periodic[2];
+  if (any_periodic(s.common.periodic) && s.source_name != "file" &&
+      !(s.source_name == "lubachevsky_stillinger" && all_periodic))
+    problems.add(c.where("packing.periodic"), "packing.periodic",
+                 fmt::format("a periodic cell is made by packing.source = \"lubachevsky_stillinger\" (periodic on "
+                             "all three axes: \"xyz\") or read from packing.source = \"file\"; \"{}\" with "
+                             "packing.source = \"{}\" is not available",
+                             c.string("packing.periodic"), s.source_name));
   s.source = packing_sources().read(c, "packing", problems);
   return s;
 }
@@ -104,6 +118,7 @@ Packing make_packing(const PackingSettings& settings, std::string* provenance) {
   COBEAM_VERIFY(settings.source != nullptr, "no packing source");
   check_memory(*settings.source);
   Packing p = settings.source->make(provenance);
+  p.periodic = settings.common.periodic;
   const double r = p.mean_radius();
   if (!(r >= 0.5 * kMinLength && r <= 0.5 * kMaxLength))
     throw UserError(fmt::format("the packing's mean radius is {:g} m: cobeam models spheres between {:g} and {:g} m",

@@ -7,32 +7,27 @@
 #include <Eigen/Eigenvalues>
 
 #include "cobeam/core/error.hpp"
-#include "cobeam/packing/cell_list.hpp"
+#include "cobeam/packing/pair_search.hpp"
 
 #include <limits>
 
 namespace cobeam {
 namespace {
 
-// Calls f(i, j, gap) for every pair i < j with gap <= max_gap.
+// Calls f(i, j, gap, chord) for every pair i < j with gap <= max_gap (across a periodic cell's
+// faces too).
 template <typename F>
 void for_each_pair(const Packing& p, double max_gap, F&& f) {
-  const CellList cells(p.centre, p.box, 2.0 * p.max_radius() + max_gap);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    cells.for_each_near(p.centre[i], [&](std::size_t j) {
-      if (j <= i) return;
-      const double distance = (p.centre[j] - p.centre[i]).norm();
-      if (distance == 0) throw_coincident_centres(p, i, j);
-      const double gap = distance - p.radius[i] - p.radius[j];
-      if (gap <= max_gap) f(i, j, gap);
-    });
+  for_each_close_pair(p, max_gap, [&](std::size_t i, std::size_t j, double gap, const Vec3& chord, ImageOffset) {
+    f(i, j, gap, chord);
+  });
 }
 
 }  // namespace
 
 double gap_tolerance_for_coordination(const Packing& p, double coordination, double max_gap) {
   std::vector<double> gaps;
-  for_each_pair(p, max_gap, [&](std::size_t, std::size_t, double gap) { gaps.push_back(gap); });
+  for_each_pair(p, max_gap, [&](std::size_t, std::size_t, double gap, const Vec3&) { gaps.push_back(gap); });
   const auto needed = static_cast<std::size_t>(std::ceil(coordination * static_cast<double>(p.size()) / 2.0));
   if (needed == 0) return 0;
   if (gaps.size() < needed)
@@ -60,11 +55,11 @@ PackingStats packing_stats(const Packing& p, double gap_tolerance) {
   std::vector<std::size_t> degree(n, 0);
   Mat3 fabric = Mat3::Zero();
   std::size_t bonds = 0;
-  for_each_pair(p, gap_tolerance, [&](std::size_t i, std::size_t j, double gap) {
+  for_each_pair(p, gap_tolerance, [&](std::size_t i, std::size_t j, double gap, const Vec3& chord) {
     s.largest_overlap = std::max(s.largest_overlap, -gap / (p.radius[i] + p.radius[j]));
     if (gap > gap_tolerance) return;
     ++degree[i], ++degree[j], ++bonds;
-    const Vec3 nrm = (p.centre[j] - p.centre[i]).normalized();
+    const Vec3 nrm = chord.normalized();
     fabric += nrm * nrm.transpose();
   });
   if (bonds > 0) {

@@ -10,6 +10,7 @@
 
 #include "cobeam/model/bonds.hpp"
 #include "cobeam/model/particles.hpp"
+#include "cobeam/model/periodic_cell.hpp"
 #include "cobeam/model/temperature_field.hpp"
 #include "cobeam/physics/beam_bond.hpp"
 #include "cobeam/physics/interface_spring.hpp"
@@ -61,12 +62,12 @@ inline BeamGeometry beam_geometry(const Particles& p, const Bonds& b, std::size_
   const Quat& qj = p.orientation[j];
   const Vec3& n0 = b.axis[k];
   const Vec3 t0 = reference_tangent(n0);
-  return {p.position[j] - p.position[i], qi * n0, qi * t0, qj * n0, qj * t0, free_length(b, k, p.temperature)};
+  return {bond_chord(p, b, k), qi * n0, qi * t0, qj * n0, qj * t0, free_length(b, k, p.temperature)};
 }
 
 inline SpringGeometry spring_geometry(const Particles& p, const Bonds& b, std::size_t k) {
   const std::uint32_t i = b.i[k], j = b.j[k];
-  return {p.position[j] - p.position[i], p.orientation[i] * b.axis[k], p.orientation[j] * b.axis[k],
+  return {bond_chord(p, b, k), p.orientation[i] * b.axis[k], p.orientation[j] * b.axis[k],
           free_length(b, k, p.temperature)};
 }
 

@@ -18,7 +18,9 @@ namespace {
 // are broken, follow another law or fall outside the lane law's angle range are settled in the
 // store loop. Every bond takes the same path whatever the thread count, so the bits do not depend
 // on it. A last, partial block is computed as the final full block of the array and stores only
-// its own lanes; fewer bonds than one block go through beam_strain/beam_load.
+// its own lanes; fewer bonds than one block go through beam_strain/beam_load. So do the bonds that
+// cross a periodic cell's face (their chord has a shift, which the lanes leave out): a few per cent
+// of a cell's bonds.
 constexpr int block = 8;
 constexpr std::size_t prefetch_ahead = 64;  // bonds
 
@@ -141,6 +143,8 @@ COBEAM_INLINE bool block_lanes_for(const Particles& p, Bonds& b, std::size_t k0,
   bool clean = true;
   for (int l = 0; l < block; ++l)
     clean &= (b.law[k0 + l] == beam_law) & (b.broken[k0 + l] == 0) & (out.exact[l] == 0.0);
+  if (!b.image.empty())  // a periodic cell: its crossing bonds' lanes read the chord without the shift
+    for (int l = 0; l < block; ++l) clean &= !crosses_cell(b, k0 + static_cast<std::size_t>(l));
   if (!clean) return false;
   double* f = b.force_on_i[k0].data();
   double* mi = b.moment_on_i[k0].data();
@@ -199,7 +203,7 @@ void settle_bond(const Particles& p, Bonds& b, std::size_t k, const BondKernelOp
     b.moment_on_j[k].setZero();
     if (o.with_energy) b.energy[k] = 0;
     if (o.observe) b.virial[k] = 0, b.thermal_work[k] = 0;
-  } else if (out == nullptr || out->exact[lane] != 0.0) {
+  } else if (out == nullptr || out->exact[lane] != 0.0 || crosses_cell(b, k)) {
     exact_bond(p, b, k, o);
   } else {
     b.force_on_i[k] = {out->f[0][lane], out->f[1][lane], out->f[2][lane]};

@@ -55,7 +55,7 @@ inline void observe_stored_bond(const Particles& p, Bonds& b, std::size_t k, dou
     return;
   }
   const std::size_t i = b.i[k], j = b.j[k];
-  const Vec3 c = p.position[j] - p.position[i], f = b.force_on_i[k], w = p.velocity[j] - p.velocity[i];
+  const Vec3 c = bond_chord(p, b, k), f = b.force_on_i[k], w = p.velocity[j] - p.velocity[i];
   const BondObservation o =
       observe_bond(c.x(), c.y(), c.z(), f.x(), f.y(), f.z(), w.x(), w.y(), w.z(), growth, b.axial_stiffness[k], dt);
   b.virial[k] = o.virial;

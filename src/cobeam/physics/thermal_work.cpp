@@ -10,7 +10,7 @@ double thermal_work(const Particles& p, const Bonds& b, const TemperatureField& 
   if (p.temperature == before) return 0.0;
   return deterministic_sum(static_cast<std::ptrdiff_t>(b.size()), [&](std::ptrdiff_t k) {
     if (b.broken[k]) return 0.0;
-    const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
+    const Vec3 d = bond_chord(p, b, k);
     const Vec3 n = d / d.norm();
     return bond_thermal_work(b.force_on_i[k].dot(n), free_length_growth(b, k, p.temperature, before),
                              b.axial_stiffness[k], (p.velocity[b.j[k]] - p.velocity[b.i[k]]).dot(n), dt);

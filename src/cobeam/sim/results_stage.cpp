@@ -127,6 +127,7 @@ RunResults collect_results(const RunSettings& s, const RunModel& built, const Ru
   r.gauge_length = o.faces.gauge_length;
   r.static_run = std::move(o.static_run);
   r.explicit_run = std::move(o.explicit_run);
+  r.cell = o.cell;
   r.steps = o.steps;
   r.simulated_time = o.time;
   r.threads = thread_count();

@@ -18,6 +18,7 @@ struct SolveOutcome {
   Vec3 cte = Vec3::Zero();
   std::optional<StaticRun> static_run;
   std::optional<ExplicitRun> explicit_run;
+  std::optional<CellResult> cell;
   std::optional<EnergyResult> energy;
   std::optional<DamageResult> damage;
   double loop_seconds = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include "cobeam/core/log.hpp"
 #include "cobeam/physics/bond_kernel.hpp"
 #include "cobeam/sim/temperature_stage.hpp"
+#include "cobeam/solver/periodic_cell_solver.hpp"
 #include "cobeam/solver/static_solver.hpp"
 
 namespace cobeam {
@@ -44,6 +46,25 @@ void write_state(const RunSettings& s, const Model& model, const RunBoundary& bo
                 last, true);
 }
 
+// A periodic cell's increment: the particles' equilibrium and the cell's stretch under zero mean
+// stress, recorded as one increment (its last particle solve, and the totals).
+StaticIncrement solve_cell_increment(const PeriodicCellSolver& cell, Model& model, RunBoundary& boundary, double time,
+                                     double temperature_change, int increment) {
+  const CellSolveResult c = cell.solve(model, boundary.constraints, time);
+  if (!c.converged)
+    throw UserError(fmt::format("static solver: increment {}: the periodic cell's mean stress did not vanish (left "
+                                "{:.3g} of the load's stress scale after {} equilibria)",
+                                increment, c.stress_residual, c.solves));
+  log::info("increment {}: periodic cell strain [{:.6g} {:.6g} {:.6g}] after {} equilibria", increment, c.strain[0],
+            c.strain[1], c.strain[2], c.solves);
+  StaticIncrement inc{time, temperature_change, c.last};
+  inc.cell_solves = c.solves;
+  inc.cell_newton_iterations = c.newton_iterations;
+  inc.cell_linear_iterations = c.linear_iterations;
+  inc.cell_stress_residual = c.stress_residual;
+  return inc;
+}
+
 }  // namespace
 
 SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoundary& boundary, RunOutputs& outputs,
@@ -62,11 +83,18 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
   temperature->apply(0.0, model.particles);
   o.temperature_change = model.particles.temperature.mean();
   write_state(s, model, boundary, outputs, *temperature, 0, increments, o);
+  std::optional<PeriodicCellSolver> cell;
+  if (model.cell.any()) cell.emplace(model, boundary.constraints, 0.0, s.static_solver.options);
   for (int k = 1; k <= increments; ++k) {
     o.time = end * k / increments;
     temperature->apply(o.time, model.particles);
     o.temperature_change = model.particles.temperature.mean();
-    const StaticResult r = solve_static(model, boundary.constraints, o.time, s.static_solver.options);
+    StaticIncrement inc{o.time, o.temperature_change, {}};
+    if (cell)
+      inc = solve_cell_increment(*cell, model, boundary, o.time, o.temperature_change, k);
+    else
+      inc.solve = solve_static(model, boundary.constraints, o.time, s.static_solver.options);
+    const StaticResult& r = inc.solve;
     compute_bond_loads(model.particles, model.bonds, {true});
     o.elastic = total_bond_energy(model.bonds);
     gather_bond_loads(model.bonds, model.incidence, model.particles);
@@ -78,11 +106,20 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
         k, increments, o.temperature_change, r.newton_iterations, r.linear_iterations, r.residual, r.moment_residual,
         r.setup_seconds, r.solve_seconds);
     check_converged(r, k, s.static_solver.options);
-    o.static_run->increments.push_back({o.time, o.temperature_change, r});
+    o.static_run->increments.push_back(inc);
     if (progress) progress({"static", k, increments, o.time});
   }
   o.steps = increments;
   o.cte = macro_cte(o.faces, o.temperature_change);
+  if (cell) {
+    // Along a periodic axis the CTE is the cell's own stretch, not its face layers'.
+    for (int a = 0; a < 3; ++a)
+      if (model.cell.periodic[static_cast<std::size_t>(a)] && o.temperature_change != 0)
+        o.cte[a] = model.cell.strain[a] / o.temperature_change;
+    compute_bond_loads(model.particles, model.bonds, {});
+    o.cell = CellResult{model.cell.periodic, model.cell.strain, cell_mean_stress(model), cell->stiffness(),
+                        cell->setup_solves()};
+  }
   o.loop_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
 }

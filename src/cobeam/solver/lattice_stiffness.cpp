@@ -45,7 +45,7 @@ BlockSparseMatrix assemble_lattice_stiffness(const Model& m, double rotation_sca
       slot = a.row_start[r];
       for (const auto& [column, k, i_end] : entries) {
         if (i_end != 2) {
-          const Vec3 d = p.position[b.j[k]] - p.position[b.i[k]];
+          const Vec3 d = bond_chord(p, b, k);
           const double length = d.norm();
           const BeamStiffness stiffness{b.axial_stiffness[k], b.bending_stiffness[k], b.torsion_stiffness[k]};
           const BeamTangent t = beam_tangent(d / length, length, stiffness, rotation_scale);

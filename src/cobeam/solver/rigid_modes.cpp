@@ -51,7 +51,12 @@ struct Mean {
 }  // namespace
 
 RigidModes::RigidModes(const Model& model, const FreeMask& free, double rotation_scale)
-    : position_(model.particles.position), free_(free), scale_(rotation_scale), lattice_modes_(6, 0) {
+    : position_(model.particles.position),
+      free_(free),
+      scale_(rotation_scale),
+      periodic_(model.cell.periodic),
+      cell_(cell_length(model.box, model.cell)),
+      lattice_modes_(6, 0) {
   const std::size_t n = position_.size();
   const Bonds& b = model.bonds;
   // Bodies: components of the intact bonds (serial union-find), numbered by their first particle.
@@ -119,13 +124,21 @@ Mat6 RigidModes::particle_block(const Vec3& position, const Vec3& centre) const 
 // eigenvalue is the blocked fraction of its squared norm. Blocking one face layer of a body of N
 // particles gives a fraction of order N^(-1/3), far above the threshold.
 RigidModes::Modes RigidModes::free_modes(const std::vector<std::uint32_t>& particles, const Vec3& centre) const {
-  const Grams g = sum_over(particles, Grams{}, [&](std::uint32_t k, Grams& acc) {
+  Grams g = sum_over(particles, Grams{}, [&](std::uint32_t k, Grams& acc) {
     const Mat6 t = particle_block(position_[k], centre);
     const Mat6 tf = mask_rows(t, free_[k]), tb = t - tf;
     acc.free.noalias() += tf.transpose() * tf;
     acc.fixed.noalias() += tb.transpose() * tb;
     acc.mean += tf;
   });
+  // A periodic axis a blocks the rotations that turn it: the crossing bonds' shifts (along a) do
+  // not turn with the particles. Counted as a blocked fraction of order one.
+  for (int a = 0; a < 3; ++a) {
+    if (!periodic_[static_cast<std::size_t>(a)]) continue;
+    const Mat3 turn = cross_matrix(Vec3::Unit(a));
+    g.fixed.bottomRightCorner<3, 3>() +=
+        static_cast<double>(particles.size()) * cell_[a] * cell_[a] * (turn.transpose() * turn);
+  }
   Modes m;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Mat6> eig(g.fixed, g.free + g.fixed);
   int count = 0;

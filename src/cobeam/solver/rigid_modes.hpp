@@ -3,7 +3,8 @@
 // restricted stiffness, so the static solver keeps its iterates orthogonal to them and fixes them
 // by a stated gauge: the increment's mean translation and mean rotation are zero. This is done per
 // body, a body being a connected component of the bond graph: a free sample has the six motions of
-// its one body, a sample with three symmetric faces none, and a cluster of particles bonded to each
+// its one body, a sample with three symmetric faces none, a periodic cell its translations (and a
+// cell periodic along one axis only the rotation about it), and a cluster of particles bonded to each
 // other but to nothing else (a packing defect) has its own. All sums are fixed-order reductions,
 // identical for any thread count.
 #include <cstdint>
@@ -55,6 +56,8 @@ class RigidModes {
   std::vector<Vec3> position_;
   const FreeMask& free_;
   double scale_;
+  PeriodicAxes periodic_;
+  Vec3 cell_;
   Vec3 centre_ = Vec3::Zero();
   int count_ = 0;
   std::size_t bodies_ = 0, largest_ = 0;

@@ -294,7 +294,7 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
   const double start_force = mean_bond_force(model.bonds);
   double force_scale = 0;
   auto measure = [&]() {
-    force_scale = std::max(mean_bond_force(model.bonds), 0.01 * start_force);
+    force_scale = std::max({mean_bond_force(model.bonds), 0.01 * start_force, o.minimum_force_scale});
     const Measure m = largest_free_loads(p, free);
     result.residual = force_scale > 0 ? m.force / force_scale : 0.0;
     result.moment_residual = force_scale > 0 ? m.moment / (force_scale * scale) : 0.0;

@@ -35,6 +35,10 @@ struct StaticOptions {
   // `first_linear_reduction`, since the non-linearity alone leaves ~10 x strain ~ 1e-3 of the
   // load after it).
   double first_linear_reduction = 1e-5;
+  // A floor (N) under the mean bond force that the residual is measured against: a solve that
+  // starts near rest (a periodic cell's corrections) is judged by the load's own scale, not by
+  // the round-off of a state already almost relaxed.
+  double minimum_force_scale = 0;
   StaticPreconditioner preconditioner = StaticPreconditioner::multigrid;
   MultigridOptions multigrid;
 };
