@@ -5,7 +5,8 @@
 //   axis and no stress;
 // - all six faces symmetric: no strain, sigma = -E alpha dT / (1 - 2 nu) on each axis.
 // And a fibre composite with the fibre's CTE equal to the matrix's (c = 1): still a free
-// expansion whatever the stiffness contrast.
+// expansion whatever the stiffness contrast; and a periodic laminate, whose effective CTEs have a
+// closed form (its strain is piecewise uniform, which quadratic tetrahedra represent exactly).
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -141,6 +142,39 @@ radius = 0.025
   EXPECT_NEAR(j["cte_axial_relative"].get<double>(), 1.0, 1e-9);
   EXPECT_NEAR(j["cte_transverse_relative"].get<double>(), 1.0, 1e-9);
   EXPECT_NEAR(j["probes"]["centre"]["trace"].get<double>(), 0.0, 1e-8 * 350e9 * 7.5e-6 * 10);
+}
+
+// A periodic cell of two layers (docs/theory/periodic_cell.md; cobeam fem solves it through its
+// mirror planes: the near faces symmetric, the far ones plane and free of net force). Alumina
+// around a metal layer 0.025 < z < 0.075, so f = 1/2. Laminate theory, phases i, M_i = E_i /
+// (1 - nu_i): the in-plane strain is shared and the in-plane stresses average to zero, so
+// e_p = dT sum f_i M_i alpha_i / sum f_i M_i; sigma_z = 0, so each layer's through-thickness
+// strain is alpha_i dT - 2 nu_i / (1 - nu_i) (e_p - alpha_i dT), averaged over f_i. Tolerance:
+// CalculiX's 7 printed digits.
+TEST(FemCommand, PeriodicLaminateHasTheLaminateCtes) {
+  std::string text = kCube;
+  text = text.substr(0, text.find("[boundary.x_min]"));
+  text.replace(text.find("cte = 7.5e-6\nyoungs_modulus = 69e9"), 12, "cte = 2.25e-5");
+  text.replace(text.find("[packing]\n"), 10, "[packing]\nperiodic = \"xyz\"\n");
+  text += R"([temperature]
+ramp_to = 10.0
+ramp_time = 1e-3
+[[phases.inclusions]]
+material = "metal"
+shape = "box"
+box = [0.0, 0.0, 0.025, 0.1, 0.1, 0.075]
+)";
+  const nlohmann::json j = fem("cobeam_fem_laminate", text, "");
+  ASSERT_TRUE(j.contains("cte")) << j.dump();
+  const double e[2] = {350e9, 69e9}, nu[2] = {0.22, 0.28}, alpha[2] = {7.5e-6, 2.25e-5};
+  double num = 0, den = 0;
+  for (int i = 0; i < 2; ++i) num += 0.5 * e[i] / (1 - nu[i]) * alpha[i], den += 0.5 * e[i] / (1 - nu[i]);
+  const double in_plane = num / den;
+  double through = 0;
+  for (int i = 0; i < 2; ++i) through += 0.5 * (alpha[i] - 2 * nu[i] / (1 - nu[i]) * (in_plane - alpha[i]));
+  EXPECT_NEAR(j["cte"]["x"].get<double>() / in_plane, 1.0, 1e-6);
+  EXPECT_NEAR(j["cte"]["y"].get<double>() / in_plane, 1.0, 1e-6);
+  EXPECT_NEAR(j["cte"]["z"].get<double>() / through, 1.0, 1e-6);
 }
 
 }  // namespace

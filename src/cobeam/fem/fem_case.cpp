@@ -38,6 +38,22 @@ void check_inclusion(const Inclusion& inc, const Box& box, std::size_t k) {
   }
 }
 
+// A periodic cell whose inclusions are mirror-symmetric about its middle plane on each periodic
+// axis is mirror-symmetric about its faces too (a mirror and a translation by the period), so the
+// faces stay plane under a uniform load: the periodic solution is the one with the near face
+// symmetric and the far face plane and free of net force.
+void check_mirror_symmetric(const Inclusion& inc, const Box& box, int axis, std::size_t k) {
+  const Shape& s = inc.shape;
+  const double middle = 0.5 * (box.lo[axis] + box.hi[axis]), tol = 1e-9 * box.size()[axis];
+  const bool symmetric = s.kind == ShapeKind::box ? std::abs(s.box.lo[axis] + s.box.hi[axis] - 2.0 * middle) <= tol
+                         : s.kind == ShapeKind::cylinder && s.aligned_axis() == axis ? true
+                                                                                       : std::abs(s.centre[axis] - middle) <= tol;
+  if (!symmetric)
+    throw UserError(fmt::format("phases.inclusions[{}]: cobeam fem solves a periodic cell through its mirror planes, so "
+                                "each inclusion must be mirror-symmetric about the cell's middle plane {} = {:g} m",
+                                k, static_cast<char>('x' + axis), middle));
+}
+
 double final_temperature(const json& temperature) {
   if (temperature.value("source", std::string()) != "uniform")
     throw UserError("temperature.source: cobeam fem takes a uniform temperature history (its final value)");
@@ -88,6 +104,12 @@ Case make_case(const RunSettings& s, const json& resolved) {
   c.inclusions = s.inclusions;
   for (std::size_t k = 0; k < c.inclusions.size(); ++k) check_inclusion(c.inclusions[k], c.box, k);
   for (int f = 0; f < 6; ++f) {
+    const int axis = face_axis(f);
+    if (s.packing.common.periodic[static_cast<std::size_t>(axis)]) {
+      for (std::size_t k = 0; k < c.inclusions.size(); ++k) check_mirror_symmetric(c.inclusions[k], c.box, axis, k);
+      (face_is_max(f) ? c.plane : c.symmetric)[static_cast<std::size_t>(f)] = true;
+      continue;
+    }
     const std::string name(face_names[f]);
     const std::string type = resolved["boundary"][name].value("type", std::string("free"));
     if (type != "free" && type != "symmetric")
@@ -142,6 +164,14 @@ std::string calculix_deck(const Case& c, const std::string& mesh_file,
     if (!c.symmetric[f] || face_nodes[f].empty()) continue;
     deck += fmt::format("*NSET, NSET=F{}\n", f);
     append_list(deck, face_nodes[f]);
+  }
+  // A plane face: each node's normal displacement equals the face's first node's.
+  for (int f = 0; f < 6; ++f) {
+    if (!c.plane[f] || face_nodes[f].size() < 2) continue;
+    deck += "*EQUATION\n";
+    const int dof = f / 2 + 1;
+    for (std::size_t k = 1; k < face_nodes[f].size(); ++k)
+      deck += fmt::format("2\n{}, {}, 1., {}, {}, -1.\n", face_nodes[f][k], dof, face_nodes[f][0], dof);
   }
   std::string sets = "PHASE0";
   for (std::size_t ph = 0; ph < c.phases.size(); ++ph) {

@@ -23,12 +23,18 @@ struct Case {
   std::vector<Phase> phases;           // index = the DEM phase
   std::vector<Inclusion> inclusions;   // cylinders along a box axis and spanning it, spheres, boxes
   std::array<bool, 6> symmetric{};     // per face (face_names order): normal displacement blocked
+  // Per face: the face stays plane, every node with the same normal displacement, and carries no
+  // net force (a periodic cell's far face, read through its mirror planes).
+  std::array<bool, 6> plane{};
   double temperature_change = 0;       // K, uniform, the case's final value
 };
 
 /// The case's continuum twin; throws UserError naming the key for what it cannot represent (a
 /// material without youngs_modulus and poisson_ratio, a face condition other than free and
-/// symmetric, an axis with no symmetric face, a temperature that is not a uniform history).
+/// symmetric, an axis with no symmetric face, a temperature that is not a uniform history). A
+/// periodic cell (packing.periodic) is solved through its mirror planes: on a periodic axis the
+/// near face is symmetric and the far one plane, exact for inclusions mirror-symmetric about the
+/// cell's middle plane on that axis (checked: each must be).
 Case make_case(const RunSettings& settings, const nlohmann::json& resolved_case);
 
 /// The gmsh .geo text: volumes PHASE0, PHASE1, ..., `mesh_size` (m) between nodes everywhere,
