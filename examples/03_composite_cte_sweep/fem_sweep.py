@@ -8,7 +8,12 @@ With --dem (a `cobeam sweep` folder of the same values), each FE run is compared
 of its value (`--compare`), and the table also holds the FE field read on that run's face-layer
 planes (at_gauge, as the DEM reads its own) and the DEM's values. At the default mesh (0.005 m,
 about 39 000 quadratic tetrahedra) a run takes about a minute on 2 cores; the CTEs are within
-0.2 % of a 1.4 times finer mesh at c = 100 (docs/fem.md)."""
+0.2 % of a 1.4 times finer mesh at c = 100 (docs/fem.md).
+
+--case and --csv run the same contrasts on another case, such as example 08's periodic cell:
+
+    examples/03_composite_cte_sweep/fem_sweep.py --case examples/08_periodic_cell/case.toml \
+        --dem out/08sweep --csv examples/08_periodic_cell/fem_sweep.csv --out out/08fem"""
 import argparse
 import csv
 import json
@@ -22,6 +27,8 @@ parser.add_argument("--dem", help="a cobeam sweep folder of the same values (run
 parser.add_argument("--mesh-size", default="0.005")
 parser.add_argument("--out", default="out/03fem")
 parser.add_argument("--cobeam", default=os.path.join(here, "..", "..", "build", "cobeam"))
+parser.add_argument("--case", default=os.path.join(here, "case.toml"))
+parser.add_argument("--csv", default=os.path.join(here, "fem_sweep.csv"), help="the table written")
 args = parser.parse_args()
 
 with open(os.path.join(here, "sweep_100k.csv"), newline="") as f:
@@ -35,7 +42,7 @@ columns = ["contrast", "fem_axial_relative", "fem_transverse_relative", "fem_axi
 rows = []
 for value in values:
     out = os.path.join(args.out, f"c_{value}")
-    cmd = [args.cobeam, "fem", os.path.join(here, "case.toml"), "--out", out, "--mesh-size", args.mesh_size,
+    cmd = [args.cobeam, "fem", args.case, "--out", out, "--mesh-size", args.mesh_size,
            "--set", f"materials.metal.cte={value}", "--quiet"]
     if value in dem_runs:
         cmd += ["--compare", dem_runs[value]]
@@ -50,7 +57,7 @@ for value in values:
            compare.get("cte_transverse_relative", {}).get("dem", ""), s["mesh"]["elements"]]
     rows.append(row)
     print(", ".join(f"{name} {v:.6g}" if isinstance(v, float) else f"{name} {v}" for name, v in zip(columns, row)))
-with open(os.path.join(here, "fem_sweep.csv"), "w", newline="") as f:
+with open(args.csv, "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(columns)
     w.writerows(rows)

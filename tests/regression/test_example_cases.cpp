@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <string>
@@ -31,7 +32,7 @@ std::set<fs::path> run_cases() {
 
 TEST(ExampleCases, EveryRunCaseReads) {
   const std::set<fs::path> cases = run_cases();
-  EXPECT_GE(cases.size(), 15u);  // 01, 03-07: a default each, five quick variants, three paper-scale, 07's strength
+  EXPECT_GE(cases.size(), 16u);  // 01, 03-08: a default each, five quick variants, three paper-scale, 07's strength
   for (const fs::path& path : cases) {
     try {
       const cobeam::io::RunCase rc = cobeam::io::read_run_case(path.string());
@@ -75,6 +76,30 @@ TEST(ExampleCases, QuickCoolingVariantDebonds) {
   EXPECT_GT(broken / springs, 0.9) << broken << " of " << springs;
   fs::remove_all(out);
   fs::remove(calibration);
+}
+
+// Example 08's periodic cell on 3000 spheres: the run finds the cell's stretch under zero mean
+// stress, and its CTEs lie near the composite-cylinder values. Tolerance 5 %: measured +2.9 %
+// (axial) and +0.7 % (transverse) here, a fibre of 600 spheres; +0.7 % and +0.1 % at the
+// example's 30 000.
+TEST(ExampleCases, PeriodicCellFindsItsStretchNearTheCompositeCylinder) {
+  const fs::path out = fs::temp_directory_path() / "cobeam_periodic_08";
+  fs::remove_all(out);
+  const auto run = cobeam::test::shell(fmt::format("{} run {}/examples/08_periodic_cell/case.toml --out {} --quiet "
+                                                   "--set packing.ls.particles=3000",
+                                                   COBEAM_BINARY, COBEAM_SOURCE_DIR, out.string()));
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["periodic_cell"]["periodic"], "xyz");
+  const double held = 350e9 * 7.5e-6 * 10;  // the stress scale of a held cell, 26 MPa
+  for (const char* a : {"x", "y", "z"}) {
+    EXPECT_LT(std::abs(s["periodic_cell"]["mean_stress"][a].get<double>()), 1e-6 * held) << a;
+    EXPECT_DOUBLE_EQ(s["cte"][a].get<double>(), s["periodic_cell"]["strain"][a].get<double>() / 10.0) << a;
+  }
+  EXPECT_NEAR(s["cte_axial"].get<double>() / s["analytic"]["cca_axial"].get<double>(), 1.0, 0.05);
+  EXPECT_NEAR(s["cte_transverse"].get<double>() / s["analytic"]["cca_transverse"].get<double>(), 1.0, 0.05);
+  fs::remove_all(out);
 }
 
 }  // namespace
