@@ -59,6 +59,20 @@ TEST(PhaseMixing, HarmonicStiffnessAndSeriesCteByDefault) {
   EXPECT_NEAR(b.cte[0], (1e-3 * 1e-5 + 2e-3 * 4e-5) / 3e-3, 1e-20);  // 3e-5: radius-weighted
 }
 
+// Rigidity: the two half-beams (lengths 1 mm and 2 mm of the 3 mm bond, each its own material's
+// E_mu and section r_mu x 1.5 mm) in series, axially and in bending; springs in series add
+// compliances.
+TEST(PhaseMixing, RigidityRulePutsTheHalfBeamsInSeries) {
+  const Bonds b = mixed_bond({.stiffness = StiffnessMixing::rigidity});
+  ASSERT_EQ(b.size(), 1u);
+  const double ra = 0.6 * 1.5e-3, rb = 0.4 * 1.5e-3;
+  const double axial = 1.0 / (1e-3 / (100e9 * pi * ra * ra) + 2e-3 / (300e9 * pi * rb * rb));
+  const double bending = 1.0 / (1e-3 / (100e9 * 0.25 * pi * std::pow(ra, 4)) + 2e-3 / (300e9 * 0.25 * pi * std::pow(rb, 4)));
+  EXPECT_NEAR(b.axial_stiffness[0], axial, 1e-12 * axial);
+  EXPECT_NEAR(b.bending_stiffness[0], 2 * bending, 1e-12 * bending);  // Bonds: 2 E I / L0
+  EXPECT_NEAR(b.cte[0], (1e-3 * 1e-5 + 2e-3 * 4e-5) / 3e-3, 1e-20);   // the CTE rule is its own
+}
+
 TEST(PhaseMixing, ArithmeticAndMatrixRules) {
   const Bonds arith = mixed_bond({StiffnessMixing::arithmetic, CteMixing::arithmetic});
   const double a = 0.5 * 1.5e-3;

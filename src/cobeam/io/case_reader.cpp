@@ -77,10 +77,11 @@ void add_bonding_and_phase_keys(Schema& s) {
   s.add(string("phases.default",
                "Material of every particle outside the inclusions: the matrix (name of a [materials.NAME] table)")
             .required());
-  s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix", "geometric"},
+  s.add(choice("phases.mixing.stiffness", {"harmonic", "arithmetic", "matrix", "geometric", "rigidity"},
                "Bonds between two phases: E_mu harmonic mean (series half-beams) or arithmetic mean, with r_mu and "
                "nu_mu averaged; or all three from the matrix; geometric: every bond that an inclusion's surface "
-               "cuts, by the lengths of its segment in each phase (docs/theory/composite.md)")
+               "cuts, by the lengths of its segment in each phase; rigidity: the two half-beams in series for "
+               "the axial and the bending rigidity (docs/theory/composite.md)")
             .default_value("harmonic"));
   s.add(choice("phases.mixing.cte", {"series", "arithmetic", "matrix", "geometric"},
                "Bonds between two phases: alpha = (R_i alpha_i + R_j alpha_j)/(R_i + R_j) (series), the arithmetic "
@@ -109,6 +110,25 @@ void add_bonding_and_phase_keys(Schema& s) {
             .length(3));
   s.add(real("phases.inclusions.[].radius", "m", "Cylinder and sphere: radius").optional().positive());
   s.add(real_array("phases.inclusions.[].box", "m", "Box: xmin ymin zmin xmax ymax zmax").optional().length(6));
+  // [phases.fibres]: a random array of parallel fibres (packing/fibre_array.hpp)
+  s.add(string("phases.fibres.material", "A random array of parallel fibres in a periodic cell: their material "
+                                         "(docs/theory/periodic_cell.md)")
+            .optional());
+  s.add(integer("phases.fibres.count", "", "Fibre array: number of fibres N").optional().range(1, 10000));
+  s.add(real("phases.fibres.fraction", "", "Fibre array: N pi r^2 over the cell's section (sets the radius r)")
+            .optional()
+            .range_open(0.0, 0.9));
+  s.add(real("phases.fibres.min_gap", "m", "Fibre array: least distance between two fibres' surfaces")
+            .default_value(0.0)
+            .min(0.0));
+  s.add(choice("phases.fibres.axis", {"x", "y", "z"}, "Fibre array: the box axis the fibres run along")
+            .default_value("x"));
+  s.add(integer("phases.fibres.seed", "", "Fibre array: random seed of the arrangement").default_value(1).min(0));
+  s.add(integer("phases.fibres.sweeps", "", "Fibre array: Monte Carlo sweeps from the square start arrangement")
+            .default_value(2000)
+            .range(0, 1000000));
+  s.add(string("phases.fibres.name", "Fibre array: name of its inclusions (NAME_k, and NAME_k_image across a face)")
+            .default_value("fibre"));
 }
 
 // [probes.NAME], solver and [static].
@@ -379,6 +399,50 @@ Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
   return shape;
 }
 
+// [phases.fibres]: the random array's cylinders, appended to the inclusions. It fills a cell that
+// is periodic across the fibres.
+void read_fibre_array(const Config& c, RunSettings& s, std::vector<std::string>& phase_names, Problems& problems) {
+  const bool given = c.has("phases.fibres.material") || c.has("phases.fibres.count") || c.has("phases.fibres.fraction");
+  if (!given) return;
+  for (const char* key : {"material", "count", "fraction"})
+    if (!c.has(std::string("phases.fibres.") + key))
+      problems.add(c.where("phases.fibres"), std::string("phases.fibres.") + key,
+                   "a fibre array needs phases.fibres.material, count and fraction");
+  if (!c.has("phases.fibres.material") || !c.has("phases.fibres.count") || !c.has("phases.fibres.fraction")) return;
+  FibreArraySettings f;
+  f.axis = c.string("phases.fibres.axis")[0] - 'x';
+  f.count = static_cast<int>(c.integer("phases.fibres.count"));
+  f.fraction = c.real("phases.fibres.fraction");
+  f.min_gap = c.real("phases.fibres.min_gap");
+  f.seed = static_cast<std::uint64_t>(c.integer("phases.fibres.seed"));
+  f.sweeps = static_cast<int>(c.integer("phases.fibres.sweeps"));
+  const PeriodicAxes& periodic = s.packing.common.periodic;
+  if (!periodic[static_cast<std::size_t>((f.axis + 1) % 3)] || !periodic[static_cast<std::size_t>((f.axis + 2) % 3)]) {
+    problems.add(c.where("phases.fibres"), "phases.fibres",
+                 "a fibre array fills a cell periodic across the fibres: packing.periodic must hold both axes "
+                 "normal to phases.fibres.axis");
+    return;
+  }
+  const std::string material = c.string("phases.fibres.material");
+  const auto names = c.names("materials");
+  if (std::find(names.begin(), names.end(), material) == names.end()) {
+    problems.add(c.where("phases.fibres.material"), "phases.fibres.material",
+                 fmt::format("no material named '{}' (defined: {})", material, fmt::join(names, ", ")));
+    return;
+  }
+  const auto it = std::find(phase_names.begin(), phase_names.end(), material);
+  const auto phase = static_cast<std::uint8_t>(it - phase_names.begin());
+  if (it == phase_names.end()) phase_names.push_back(material);
+  try {
+    s.fibre_array = random_fibre_array(s.packing.common.box, f);
+  } catch (const UserError& e) {
+    problems.add(c.where("phases.fibres"), "phases.fibres", e.what());
+    return;
+  }
+  for (Inclusion& inc : fibre_inclusions(*s.fibre_array, s.packing.common.box, phase, c.string("phases.fibres.name")))
+    s.inclusions.push_back(std::move(inc));
+}
+
 // The materials in phase order (the default first, then each inclusion's, once each), the
 // inclusions, the mixing rules and the materials to calibrate.
 void read_phases(const Config& c, RunSettings& s, Problems& problems) {
@@ -405,6 +469,7 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
     inc.shape = read_shape(c, key, problems);
     s.inclusions.push_back(inc);
   }
+  read_fibre_array(c, s, phase_names, problems);
   if (phase_names.size() > 255) problems.add(c.where("phases"), "phases", "at most 255 phases");
   for (std::size_t ph = 0; ph < phase_names.size(); ++ph) {
     const std::string m = "materials." + phase_names[ph] + ".";
@@ -420,7 +485,8 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
                                                {{"harmonic", StiffnessMixing::harmonic},
                                                 {"arithmetic", StiffnessMixing::arithmetic},
                                                 {"matrix", StiffnessMixing::matrix},
-                                                {"geometric", StiffnessMixing::geometric}});
+                                                {"geometric", StiffnessMixing::geometric},
+                                                {"rigidity", StiffnessMixing::rigidity}});
   s.phase_by_volume = c.string("phases.assignment") == "volume";
   s.mixing.cte = choose<CteMixing>(c, "phases.mixing.cte",
                                    {{"series", CteMixing::series},

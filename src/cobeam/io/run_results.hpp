@@ -21,6 +21,7 @@
 #include "cobeam/model/material.hpp"
 #include "cobeam/model/memory_footprint.hpp"
 #include "cobeam/packing/bonding.hpp"
+#include "cobeam/packing/fibre_array.hpp"
 #include "cobeam/solver/energy_ledger.hpp"
 #include "cobeam/solver/static_solver.hpp"
 #include "cobeam/solver/timestep.hpp"
@@ -145,6 +146,7 @@ struct RunResults {
   std::optional<StaticRun> static_run;
   std::optional<ExplicitRun> explicit_run;
   std::optional<CellResult> cell;  // periodic cells
+  std::optional<FibreArray> fibre_array;  // phases.fibres
   std::int64_t steps = 0;     // explicit steps or static increments
   double simulated_time = 0;  // s
   int threads = 1;

@@ -16,6 +16,7 @@
 #include "cobeam/model/material.hpp"
 #include "cobeam/packing/bonding.hpp"
 #include "cobeam/packing/packing_source.hpp"
+#include "cobeam/packing/fibre_array.hpp"
 #include "cobeam/packing/phase_geometry.hpp"
 #include "cobeam/solver/constraints.hpp"
 #include "cobeam/solver/damping.hpp"
@@ -31,6 +32,7 @@ struct RunSettings {
   // Materials in phase order: [0] is phases.default (the matrix), then those of the inclusions.
   std::vector<Material> materials;
   std::vector<Inclusion> inclusions;
+  std::optional<FibreArray> fibre_array;  // phases.fibres: the generated array (its cylinders are in `inclusions`)
   bool phase_by_volume = false;  // phases.assignment = "volume": each inclusion holds its geometric volume
   MixingRules mixing;
   // materials.NAME.calibration = "auto": the micro parameters of these materials (indices into

@@ -248,6 +248,7 @@ json mixing_json(const MixingRules& m) {
   const char* stiffness = m.stiffness == StiffnessMixing::harmonic     ? "harmonic"
                           : m.stiffness == StiffnessMixing::arithmetic ? "arithmetic"
                           : m.stiffness == StiffnessMixing::matrix     ? "matrix"
+                          : m.stiffness == StiffnessMixing::rigidity   ? "rigidity"
                                                                        : "geometric";
   const char* cte = m.cte == CteMixing::series       ? "series"
                     : m.cte == CteMixing::arithmetic ? "arithmetic"
@@ -303,6 +304,17 @@ json summary_json(const RunResults& r) {
     summary["increments"] = r.steps;
   }
   if (r.cell) summary["periodic_cell"] = cell_json(*r.cell);
+  if (r.fibre_array) {
+    const FibreArray& a = *r.fibre_array;
+    json centres = json::array();
+    for (const Vec3& c : a.centre) centres.push_back({c.x(), c.y(), c.z()});
+    summary["fibre_array"] = {{"axis", std::string(1, static_cast<char>('x' + a.axis))},
+                              {"radius", a.radius},
+                              {"count", a.centre.size()},
+                              {"smallest_gap", a.smallest_gap},
+                              {"acceptance", a.acceptance},
+                              {"centres", centres}};
+  }
   if (r.explicit_run) {
     summary["solver"] = "explicit";
     add_explicit(summary, *r.explicit_run, r);

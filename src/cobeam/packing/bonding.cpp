@@ -79,6 +79,22 @@ BondMaterial mix(const std::vector<Material>& materials, const MixingRules& rule
       m.radius_ratio = 0.5 * (a.radius_ratio + b.radius_ratio);
       break;
     }
+    case StiffnessMixing::rigidity: {
+      // Half-beams of lengths in the ratio R_a : R_b, each with its material's E_mu and section
+      // radius r_mu R (R the bond's mean radius): E A ~ E r^2 and E I ~ E r^4 (the same factors
+      // of pi and R for both phases) add as springs in series; the one beam with both has
+      // r^2 = (E r^4) / (E r^2) and E = (E r^2) / r^2.
+      const double wa = ra / (ra + rb), wb = rb / (ra + rb);
+      const double axial_a = a.youngs_modulus_micro * a.radius_ratio * a.radius_ratio;
+      const double axial_b = b.youngs_modulus_micro * b.radius_ratio * b.radius_ratio;
+      const double bending_a = axial_a * a.radius_ratio * a.radius_ratio;
+      const double bending_b = axial_b * b.radius_ratio * b.radius_ratio;
+      const double axial = 1.0 / (wa / axial_a + wb / axial_b), bending = 1.0 / (wa / bending_a + wb / bending_b);
+      m.radius_ratio = std::sqrt(bending / axial);
+      m.youngs_modulus = axial / (m.radius_ratio * m.radius_ratio);
+      m.shear_modulus = m.youngs_modulus / (2.0 * (1.0 + 0.5 * (a.poisson_ratio_micro + b.poisson_ratio_micro)));
+      break;
+    }
     case StiffnessMixing::geometric:  // from the segment's shares: mix_geometric below
       break;
   }

@@ -15,9 +15,11 @@ namespace cobeam {
 /// Parameters of a bond between two phases (docs/theory/composite.md; the paper is silent). Stiffness:
 /// harmonic mean of E_mu (two half-beams in series, exact for the axial mode), arithmetic mean, or
 /// the matrix's (phase 0) values; r_mu and nu_mu are averaged arithmetically except under `matrix`,
-/// which takes all three from phase 0. CTE: series (radius-weighted, exact for the free length of
+/// which takes all three from phase 0; `rigidity`: the two half-beams, each of its own material
+/// (E_mu and r_mu), in series for the axial and for the bending rigidity (E A and E I), the beam's
+/// radius and modulus then those that give both. CTE: series (radius-weighted, exact for the free length of
 /// two half-beams), arithmetic mean, or the matrix's.
-enum class StiffnessMixing { harmonic, arithmetic, matrix, geometric };
+enum class StiffnessMixing { harmonic, arithmetic, matrix, geometric, rigidity };
 enum class CteMixing { series, arithmetic, matrix, geometric };
 struct MixingRules {
   StiffnessMixing stiffness = StiffnessMixing::harmonic;

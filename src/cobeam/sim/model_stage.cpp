@@ -63,6 +63,11 @@ InterfaceSetupReport add_interface_springs(Model& model, const RunSettings& s) {
 
 RunModel build_run_model(const RunSettings& s) {
   RunModel r;
+  if (s.fibre_array)
+    log::info("fibre array: {} fibres of radius {:.4g} m along {}, smallest gap {:.3g} m, {:.0f} % of the Monte Carlo "
+              "moves kept",
+              s.fibre_array->centre.size(), s.fibre_array->radius, static_cast<char>('x' + s.fibre_array->axis),
+              s.fibre_array->smallest_gap, 100.0 * s.fibre_array->acceptance);
   r.packing = make_packing(s.packing);
   r.build = model_build_options(r.packing, s.bonding, s.correct_density_for_packing_fraction, s.density_scale);
   r.build.mixing = s.mixing;

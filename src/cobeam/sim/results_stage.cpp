@@ -128,6 +128,7 @@ RunResults collect_results(const RunSettings& s, const RunModel& built, const Ru
   r.static_run = std::move(o.static_run);
   r.explicit_run = std::move(o.explicit_run);
   r.cell = o.cell;
+  r.fibre_array = s.fibre_array;
   r.steps = o.steps;
   r.simulated_time = o.time;
   r.threads = thread_count();
