@@ -238,7 +238,8 @@ json solve_level(const Case& c, const RunSettings& s, double h, int order, doubl
   run_tool("gmsh", "gmsh -3 model.geo -format inp -o mesh.inp", dir, "gmsh.log");
   const Mesh mesh = read_mesh(dir / "mesh.inp");
   const auto faces = face_nodes(mesh, c.box);
-  std::ofstream(dir / "job.inp") << calculix_deck(c, "mesh.inp", faces, mesh.node_id);
+  std::ofstream(dir / "job.inp") << calculix_deck(c, "mesh.inp", faces, mesh.node_id,
+                                                  periodic_equations(c, mesh.node_id, mesh.node_position));
   log::info("fem: {} nodes, {} elements; solving with CalculiX", mesh.node_id.size(), mesh.elements.size());
   run_tool("ccx", "ccx -i job", dir, "ccx.log");
   const Results r = read_results(dir / "job.dat");
