@@ -27,7 +27,7 @@ MemoryFootprint memory_footprint(const Model& m) {
                 p.temperature.bytes();
   f.bonds = bytes(b.i, b.j, b.rest_length, b.cte, b.cte_end_i, b.axial_stiffness, b.bending_stiffness,
                   b.torsion_stiffness, b.section_radius, b.axis, b.broken, b.law, b.force_on_i, b.moment_on_i,
-                  b.moment_on_j, b.energy, b.virial, b.thermal_work);
+                  b.moment_on_j, b.energy, b.virial, b.thermal_work, b.image, b.shift);
   f.incidence = bytes(c.i_begin, c.j_offsets, c.j_bond);
   f.springs = bytes(s.bond, s.parameters, s.state, s.dissipated, s.step_dissipated, s.step_released, s.step_broke);
   return f;

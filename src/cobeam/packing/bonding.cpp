@@ -6,12 +6,10 @@
 #include <optional>
 #include <tuple>
 
-#include <fmt/format.h>
-
 #include "cobeam/core/error.hpp"
-#include "cobeam/packing/pair_search.hpp"
 #include "cobeam/packing/locality_order.hpp"
 #include "cobeam/packing/packing_stats.hpp"
+#include "cobeam/packing/pair_search.hpp"
 #include "cobeam/packing/segment_phases.hpp"
 #include "cobeam/physics/beam_bond.hpp"
 
