@@ -184,9 +184,10 @@ TEST(CaseReader, PeriodicCellTranslates) {
   const io::RunCase rc = io::read_run_case_string(kPeriodic, "case.toml");
   EXPECT_TRUE(rc.settings.packing.common.periodic[0] && rc.settings.packing.common.periodic[1] &&
               rc.settings.packing.common.periodic[2]);
-  const std::string with_x_only = error_of(replace(kPeriodic, "periodic = \"xyz\"", "periodic = \"x\""));
-  EXPECT_NE(with_x_only.find("case.toml:4"), std::string::npos) << with_x_only;  // LS packs all three or none
-  EXPECT_NE(with_x_only.find("\"xyz\""), std::string::npos) << with_x_only;
+  const io::RunCase x_only = io::read_run_case_string(replace(kPeriodic, "periodic = \"xyz\"", "periodic = \"x\""),
+                                                      "case.toml");
+  const PeriodicAxes x_axis{true, false, false};
+  EXPECT_EQ(x_only.settings.packing.common.periodic, x_axis);
 }
 
 TEST(CaseReader, PeriodicCellRefusesWhatNeedsFaces) {

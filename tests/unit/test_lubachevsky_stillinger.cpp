@@ -22,7 +22,7 @@ LsSettings small_run(std::size_t n, double target, bool periodic = false) {
   s.particles = n;
   s.target_fraction = target;
   s.growth_rate = 1e-2;
-  s.periodic = periodic;
+  s.periodic = {periodic, periodic, periodic};
   s.seed = 7;
   return s;
 }
@@ -258,7 +258,7 @@ TEST(LsPacking, InvalidSettingsAreUserErrors) {
   EXPECT_THROW(generate_ls_packing(with([](LsSettings& s) { s.max_events = -1; })), UserError);
   // a periodic box must hold 3 neighbour cells per axis
   EXPECT_THROW(generate_ls_packing(with([](LsSettings& s) {
-                 s.periodic = true;
+                 s.periodic = {true, true, true};
                  s.particles = 20;
                })),
                UserError);

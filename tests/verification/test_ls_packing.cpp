@@ -80,7 +80,7 @@ TEST(LsPhysics, FluidPressureMatchesCarnahanStarling) {
   s.distribution = RadiusDistribution::monodisperse;
   s.target_fraction = 0.45;
   s.growth_rate = 1e-3;
-  s.periodic = true;
+  s.periodic = {true, true, true};
   s.seed = 5;
   const LsResult r = generate_ls_packing(s);
   ASSERT_EQ(r.stop, LsResult::Stop::target_fraction) << r.stop_reason;

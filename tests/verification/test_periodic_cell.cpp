@@ -24,7 +24,7 @@ Packing periodic_ls_packing(std::size_t n, std::uint64_t seed) {
   s.particles = n;
   s.target_fraction = 0.6;
   s.growth_rate = 1e-2;
-  s.periodic = true;
+  s.periodic = {true, true, true};
   s.seed = seed;
   return generate_ls_packing(s).packing;
 }
@@ -88,6 +88,44 @@ TEST(PeriodicCell, FccBondsEverySphereToTwelveNeighboursAcrossTheFaces) {
   // has 4 neighbours across it each, and the 3 x 8 spheres on the edges have one across two faces:
   // 3 x 128 - 24.
   EXPECT_EQ(crossing, 360u);
+}
+
+// LS periodic along x only: no overlap with the images across x (brute force), every sphere
+// inside the y and z walls, spheres through the x faces, and bonds across x alone.
+TEST(PeriodicCell, LsPacksPeriodicAlongOneAxisBetweenWallsOnTheOthers) {
+  LsSettings s;
+  s.box.hi = Vec3::Constant(kSide);
+  s.particles = 1500;
+  s.target_fraction = 0.58;
+  s.growth_rate = 1e-2;
+  s.periodic = {true, false, false};
+  s.seed = 3;
+  const Packing p = generate_ls_packing(s).packing;
+  ASSERT_EQ(p.periodic, s.periodic);
+  double worst = 0;
+  bool through_x = false;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    for (int a : {1, 2}) EXPECT_GE(std::min(p.centre[i][a], kSide - p.centre[i][a]), r * (1 - 1e-9)) << i;
+    through_x = through_x || std::min(p.centre[i].x(), kSide - p.centre[i].x()) < r;
+    for (std::size_t j = 0; j < i; ++j)
+      for (int n = -1; n <= 1; ++n) {
+        const Vec3 d = p.centre[j] + Vec3(n * kSide, 0, 0) - p.centre[i];
+        worst = std::max(worst, (r + p.radius[j] - d.norm()) / (r + p.radius[j]));
+      }
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_TRUE(through_x);
+  ModelBuildOptions o;
+  o.gap_tolerance = 0.1 * 2.0 * p.mean_radius();
+  const Model m = build_model(p, {test::test_material()}, std::vector<std::uint8_t>(p.size(), 0), o);
+  std::size_t across_x = 0;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    EXPECT_EQ(m.bonds.image[k][1], 0) << k;
+    EXPECT_EQ(m.bonds.image[k][2], 0) << k;
+    across_x += m.bonds.image[k][0] != 0;
+  }
+  EXPECT_GT(across_x, 0u);
 }
 
 TEST(PeriodicCell, RigidModesAreTheTranslationsAndTheRotationAboutASinglePeriodicAxis) {

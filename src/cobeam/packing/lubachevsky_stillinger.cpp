@@ -321,7 +321,8 @@ class Engine {
 
   const LsSettings& set_;
   std::uint32_t n_ = 0;
-  bool periodic_ = false;
+  PeriodicAxes periodic_{};  // per axis: periodic, or two reflecting walls
+  bool any_periodic_ = false;
   double ell_ = 1;             // internal length unit, in box units
   double fraction_at_s1_ = 0;  // packing fraction at s = 1 (the target)
   double margin_ = 0;          // base region margin (internal units)
@@ -382,14 +383,14 @@ void Engine::set_up_grid(double max_rho) {
   std::size_t total = 1;
   for (int k = 0; k < 3; ++k) {
     const double cells = std::floor(length_[k] / min_width);
-    if (periodic_ && cells < 3)
+    if (periodic_[static_cast<std::size_t>(k)] && cells < 3)
       throw UserError(
           fmt::format("LS packing: a periodic box needs room for 3 neighbour cells (each one "
                       "largest final diameter plus one mean radius) per axis; axis {} has room "
                       "for {:.3g}: use more particles or a more cubic box",
                       "xyz"[k], length_[k] / min_width));
   }
-  const Eigen::Vector3i cells = grid_dims(Vec3(length_[0], length_[1], length_[2]), min_width, n_, periodic_ ? 3 : 1);
+  const Eigen::Vector3i cells = grid_dims(Vec3(length_[0], length_[1], length_[2]), min_width, n_, any_periodic_ ? 3 : 1);
   for (int k = 0; k < 3; ++k) {
     dims_[k] = cells[k];
     width_[k] = length_[k] / dims_[k];
@@ -429,7 +430,8 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
     bool ok = false;
     for (std::int64_t attempt = 0; attempt < max_attempts && !ok; ++attempt) {
       for (int k = 0; k < 3; ++k) {
-        x[k] = periodic_ ? length_[k] * rng.uniform() : r + (length_[k] - 2.0 * r) * rng.uniform();
+        x[k] = periodic_[static_cast<std::size_t>(k)] ? length_[k] * rng.uniform()
+                                                      : r + (length_[k] - 2.0 * r) * rng.uniform();
         c[k] = std::clamp(static_cast<int>(std::floor(x[k] / width[k])), 0, dims[k] - 1);
       }
       ok = true;
@@ -440,7 +442,7 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
             bool inside = true;
             for (int k = 0; k < 3; ++k) {
               if (q[k] >= 0 && q[k] < dims[k]) continue;
-              if (!periodic_ || dims[k] < 3) inside = false;
+              if (!periodic_[static_cast<std::size_t>(k)] || dims[k] < 3) inside = false;
               q[k] = (q[k] + dims[k]) % dims[k];
             }
             if (!inside) continue;
@@ -452,7 +454,7 @@ void Engine::place_rsa(Rng& rng, const std::vector<double>& a_by_output, double 
               double d2 = 0;
               for (int k = 0; k < 3; ++k) {
                 double d = x_by_output[o][k] - x[k];
-                if (periodic_) d -= length_[k] * std::round(d / length_[k]);
+                if (periodic_[static_cast<std::size_t>(k)]) d -= length_[k] * std::round(d / length_[k]);
                 d2 += d * d;
               }
               const double sigma = r + a_by_output[o] * s_initial;
@@ -507,7 +509,7 @@ void Engine::link_neighbours(std::uint32_t i, bool only_higher) {
         bool inside = true;
         for (int k = 0; k < 3; ++k) {
           if (q[k] >= 0 && q[k] < dims_[k]) continue;
-          if (!periodic_) inside = false;
+          if (!periodic_[static_cast<std::size_t>(k)]) inside = false;
           q[k] = (q[k] + dims_[k]) % dims_[k];
         }
         if (!inside) continue;
@@ -525,7 +527,7 @@ void Engine::link_neighbours(std::uint32_t i, bool only_higher) {
       double d2 = 0;
       for (int k = 0; k < 3; ++k) {
         double d = rj->c[k] - ri.c[k];
-        if (periodic_) {  // centres are inside the box: one image correction at most
+        if (periodic_[static_cast<std::size_t>(k)]) {  // centres are inside the box: one image correction at most
           if (d > 0.5 * length_[k]) {
             d -= length_[k];
             shift[k] = -1;
@@ -563,11 +565,10 @@ void Engine::rebuild_region(std::uint32_t i, double t) {
   neighbours_.clear(i);
   grid_remove(i);
   Body& b = body_[i];
-  if (periodic_) {
-    for (int k = 0; k < 3; ++k) {
-      while (b.x[k] < 0) b.x[k] += length_[k];
-      while (b.x[k] >= length_[k]) b.x[k] -= length_[k];
-    }
+  for (int k = 0; k < 3; ++k) {
+    if (!periodic_[static_cast<std::size_t>(k)]) continue;
+    while (b.x[k] < 0) b.x[k] += length_[k];
+    while (b.x[k] >= length_[k]) b.x[k] -= length_[k];
   }
   Region& r = region_[i];
   for (int k = 0; k < 3; ++k) r.c[k] = b.x[k];
@@ -579,7 +580,7 @@ void Engine::rebuild_region(std::uint32_t i, double t) {
 
 Contact Engine::wall_contact(std::uint32_t i, double t) const {
   Contact best;
-  if (periodic_) return best;
+  if (periodic_[0] && periodic_[1] && periodic_[2]) return best;
   const Body& b = body_[i];
   const double dt = t - b.t;
   const double r = body_[i].a * s_at(t);
@@ -587,6 +588,7 @@ Contact Engine::wall_contact(std::uint32_t i, double t) const {
   for (int k = 0; k < 3; ++k) {
     const double x = b.x[k] + b.v[k] * dt;
     const double v = b.v[k];
+    if (periodic_[static_cast<std::size_t>(k)]) continue;
     // low wall: gap x - R closes at rate g - v; high wall: gap L - x - R closes at rate v + g.
     if (v < g) {
       const double tau = std::max(x - r, 0.0) / (g - v);
@@ -672,7 +674,7 @@ bool Engine::process_pair(std::uint32_t i, double t) {
   double d2 = 0;
   for (int k = 0; k < 3; ++k) {
     dr[k] = bj.x[k] - bi.x[k];
-    if (periodic_) {  // positions stay within rho of the box: one image correction at most
+    if (periodic_[static_cast<std::size_t>(k)]) {  // positions stay within rho of the box: one image correction at most
       if (dr[k] > 0.5 * length_[k])
         dr[k] -= length_[k];
       else if (dr[k] < -0.5 * length_[k])
@@ -734,7 +736,8 @@ struct OverlapCheck {
   double pair = -1.0, wall = -1.0;  // -1: no pair within twice its contact distance (e.g. N = 1)
 };
 
-OverlapCheck check_overlaps(const Packing& p, bool periodic) {
+OverlapCheck check_overlaps(const Packing& p, const PeriodicAxes& periodic) {
+  const bool any = any_periodic(periodic);
   OverlapCheck out;
   const std::size_t n = p.size();
   if (n == 0) return out;
@@ -742,10 +745,10 @@ OverlapCheck check_overlaps(const Packing& p, bool periodic) {
   const double reach = 2.0 * p.max_radius();
   int dims[3];
   double width[3];
-  const Eigen::Vector3i grid = grid_dims(size, reach, n, periodic ? 3 : 1);
+  const Eigen::Vector3i grid = grid_dims(size, reach, n, any ? 3 : 1);
   for (int k = 0; k < 3; ++k) {
     dims[k] = grid[k];
-    if (periodic && dims[k] < 3) dims[k] = 1;  // (cannot happen: the engine needs 3 cells) brute force
+    if (periodic[static_cast<std::size_t>(k)] && dims[k] < 3) dims[k] = 1;  // (cannot happen: the engine needs 3 cells) brute force
     width[k] = size[k] / dims[k];
   }
   const std::size_t n_cells =
@@ -765,8 +768,8 @@ OverlapCheck check_overlaps(const Packing& p, bool periodic) {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& xi = p.centre[i];
     const double ri = p.radius[i];
-    if (!periodic) {
-      for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[static_cast<std::size_t>(k)]) {
         out.wall = std::max(out.wall, (ri - (xi[k] - p.box.lo[k])) / ri);
         out.wall = std::max(out.wall, (ri - (p.box.hi[k] - xi[k])) / ri);
       }
@@ -780,15 +783,15 @@ OverlapCheck check_overlaps(const Packing& p, bool periodic) {
           bool inside = true;
           for (int k = 0; k < 3; ++k) {
             if (q[k] >= 0 && q[k] < dims[k]) continue;
-            if (!periodic) inside = false;
+            if (!periodic[static_cast<std::size_t>(k)]) inside = false;
             q[k] = (q[k] + dims[k]) % dims[k];
           }
           if (!inside) continue;
           for (const std::uint32_t j : cells[linear(q[0], q[1], q[2])]) {
             if (j <= i) continue;
             Vec3 d = p.centre[j] - xi;
-            if (periodic)
-              for (int k = 0; k < 3; ++k) d[k] -= size[k] * std::round(d[k] / size[k]);
+            for (int k = 0; k < 3; ++k)
+              if (periodic[static_cast<std::size_t>(k)]) d[k] -= size[k] * std::round(d[k] / size[k]);
             const double sigma = ri + p.radius[j];
             out.pair = std::max(out.pair, (sigma - d.norm()) / sigma);
           }
@@ -809,7 +812,7 @@ LsResult Engine::finish(double t_final, double s_final, LsResult::Stop stop, std
   r.radius_scale = s_final * ell_;
   Packing& p = r.packing;
   p.box = set_.box;
-  if (periodic_) p.periodic = {true, true, true};
+  p.periodic = periodic_;
   p.centre.assign(n_, Vec3::Zero());
   p.radius.assign(n_, 0.0);
   const Vec3 size = set_.box.size();
@@ -818,7 +821,7 @@ LsResult Engine::finish(double t_final, double s_final, LsResult::Stop stop, std
     Vec3 c;
     for (int k = 0; k < 3; ++k) {
       double x = b.x[k] * ell_;
-      if (periodic_) {
+      if (periodic_[static_cast<std::size_t>(k)]) {
         while (x < 0) x += size[k];
         while (x >= size[k]) x -= size[k];
       }
@@ -830,7 +833,7 @@ LsResult Engine::finish(double t_final, double s_final, LsResult::Stop stop, std
   r.fraction = p.packing_fraction();
   const OverlapCheck check = check_overlaps(p, periodic_);
   r.max_overlap = check.pair;
-  r.max_wall_overlap = periodic_ ? 0.0 : check.wall;
+  r.max_wall_overlap = check.wall;  // over the walled axes
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   COBEAM_VERIFY(r.max_overlap <= kOverlapBug && r.max_wall_overlap <= kOverlapBug,
                 "LS packing ends with an overlap: pairs " << r.max_overlap << ", walls " << r.max_wall_overlap);
@@ -851,6 +854,7 @@ void Engine::set_up() {
   validate();
   n_ = static_cast<std::uint32_t>(set_.particles);
   periodic_ = set_.periodic;
+  any_periodic_ = any_periodic(periodic_);
   Rng rng(set_.seed);
   const std::vector<double> a_out = draw_size_factors(rng);
   double sum_a = 0, sum_a3 = 0;
@@ -866,7 +870,7 @@ void Engine::set_up() {
   ell_ = std::cbrt(set_.target_fraction * set_.box.volume() / (4.0 / 3.0 * kPi * sum_a3));
   for (int k = 0; k < 3; ++k) {
     length_[k] = size[k] / ell_;
-    if (!periodic_ && length_[k] <= 2.0 * max_a)
+    if (!periodic_[static_cast<std::size_t>(k)] && length_[k] <= 2.0 * max_a)
       throw UserError(
           fmt::format("LS packing: the box is only {:.3g} largest final diameters wide on axis {}; "
                       "lower the target fraction or use more, smaller particles",
@@ -892,12 +896,13 @@ void Engine::set_up() {
   std::vector<std::array<double, 3>> v_out(n_);
   for (auto& v : v_out)
     for (double& c : v) c = rng.normal();
-  if (periodic_ && n_ > 1) {  // zero total momentum (conserved in a periodic box)
+  if (any_periodic_ && n_ > 1) {  // zero total momentum along the periodic axes (conserved there)
     double mean[3] = {0, 0, 0};
     for (const auto& v : v_out)
       for (int k = 0; k < 3; ++k) mean[k] += v[k];
     for (auto& v : v_out)
-      for (int k = 0; k < 3; ++k) v[k] -= mean[k] / n_;
+      for (int k = 0; k < 3; ++k)
+        if (periodic_[static_cast<std::size_t>(k)]) v[k] -= mean[k] / n_;
   }
   body_.resize(n_);
   count_.assign(n_, 0);

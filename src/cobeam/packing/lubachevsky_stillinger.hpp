@@ -65,8 +65,8 @@ struct LsSettings {
   double growth_rate = 1e-3;      // dR/dt of a unit-size particle over the thermal speed sqrt(kT/m)
   double jamming_pressure = 1e9;  // stop when the reduced pressure exceeds this (jammed)
   std::uint64_t seed = 1;
-  bool periodic = false;          // periodic box instead of walls (needs >= 3 neighbour cells per axis,
-                                  // e.g. >= 150 particles in a cube at 0.6 with 20 % spread)
+  PeriodicAxes periodic{};        // per axis: periodic instead of two walls (needs >= 3 neighbour cells
+                                  // on that axis, e.g. >= 150 particles in a cube at 0.6 with 20 % spread)
   std::int64_t max_events = 0;    // 0 = no limit; otherwise stop with Stop::event_limit
   double initial_fraction = 0.2;  // packing fraction of the random sequential addition start
                                   // (lowered to target/2 when the target is below 0.4)
@@ -90,7 +90,7 @@ struct LsResult {
                                   // check: <= 0 without overlaps, ~1e-16 at worst in practice, clamped
                                   // below at -1; above 1e-9 the run throws InternalError (a bug)
   double max_wall_overlap = 0;    // max over particles and walls of (R_i - distance to wall) / R_i
-                                  // (walled box; 0 when periodic), same clamp and check
+                                  // (over the walled axes; 0 when all are periodic), same clamp and check
   double reduced_pressure = 0;    // p = PV/(NkT) at the end (see the header comment)
   double radius_scale = 0;        // s(t_end) in box units: radius_i = a_i * radius_scale
 };

@@ -68,9 +68,9 @@ Component<PackingSourcePtr> lubachevsky_stillinger_source_component() {
             read_radius_keys(c, table + ".ls", ls);
             ls.growth_rate = c.real(table + ".ls.growth_rate");
             ls.jamming_pressure = c.real(table + ".ls.jamming_pressure");
-            // Walled (the boundary conditions need flat faces), or periodic on all three axes
-            // (read_packing_settings refuses the rest).
-            ls.periodic = common.periodic[0] && common.periodic[1] && common.periodic[2];
+            // Walled where the case has faces (the boundary conditions need flat ones), periodic
+            // along the axes of packing.periodic.
+            ls.periodic = common.periodic;
             ls.box = common.box;
             ls.seed = common.seed;
             return std::make_shared<LubachevskyStillingerSource>(ls, common.progress);

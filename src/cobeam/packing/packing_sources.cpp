@@ -77,13 +77,10 @@ PackingSettings read_packing_settings(const config::Config& c, config::Problems&
   if (s.source_name != "file" && c.has("packing.file"))
     problems.add(c.where("packing.file"), "packing.file",
                  fmt::format("packing.file is only read when packing.source = \"file\" (it is \"{}\")", s.source_name));
-  const bool all_periodic = s.common.periodic[0] && s.common.periodic[1] && s.common.periodic[2];
-  if (any_periodic(s.common.periodic) && s.source_name != "file" &&
-      !(s.source_name == "lubachevsky_stillinger" && all_periodic))
+  if (any_periodic(s.common.periodic) && s.source_name != "file" && s.source_name != "lubachevsky_stillinger")
     problems.add(c.where("packing.periodic"), "packing.periodic",
-                 fmt::format("a periodic cell is made by packing.source = \"lubachevsky_stillinger\" (periodic on "
-                             "all three axes: \"xyz\") or read from packing.source = \"file\"; \"{}\" with "
-                             "packing.source = \"{}\" is not available",
+                 fmt::format("a periodic cell is made by packing.source = \"lubachevsky_stillinger\" or read from "
+                             "packing.source = \"file\"; \"{}\" with packing.source = \"{}\" is not available",
                              c.string("packing.periodic"), s.source_name));
   s.source = packing_sources().read(c, "packing", problems);
   return s;
