@@ -10,11 +10,8 @@
 namespace cobeam {
 namespace {
 
-const std::string kValid = R"([packing]
-source = "jittered"
-sites_per_edge = 8
-
-[materials.silica]
+// The material (and phase default) of kValid and kPeriodic.
+const std::string kSilica = R"([materials.silica]
 density = 2200.0
 youngs_modulus_micro = 220e9
 radius_ratio = 0.722
@@ -22,7 +19,13 @@ cte = 2.25e-5
 
 [phases]
 default = "silica"
+)";
 
+const std::string kValid = R"([packing]
+source = "jittered"
+sites_per_edge = 8
+
+)" + kSilica + R"(
 [dynamics]
 duration = 1e-4
 
@@ -166,15 +169,7 @@ periodic = "xyz"
 [packing.ls]
 particles = 500
 
-[materials.silica]
-density = 2200.0
-youngs_modulus_micro = 220e9
-radius_ratio = 0.722
-cte = 2.25e-5
-
-[phases]
-default = "silica"
-
+)" + kSilica + R"(
 [temperature]
 ramp_to = 10.0
 ramp_time = 5e-5

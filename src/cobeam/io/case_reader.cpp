@@ -399,6 +399,22 @@ Shape read_shape(const Config& c, const std::string& k, Problems& problems) {
   return shape;
 }
 
+// The phase of the material named by `key`: its index in `phase_names`, where it is appended when
+// new; nothing (and a problem) when no [materials.NAME] table has that name.
+std::optional<std::uint8_t> phase_of_material(const Config& c, const std::string& key,
+                                              std::vector<std::string>& phase_names, Problems& problems) {
+  const std::string& material = c.string(key);
+  const auto names = c.names("materials");
+  if (std::find(names.begin(), names.end(), material) == names.end()) {
+    problems.add(c.where(key), key,
+                 fmt::format("no material named '{}' (defined: {})", material, fmt::join(names, ", ")));
+    return std::nullopt;
+  }
+  const auto index = std::find(phase_names.begin(), phase_names.end(), material) - phase_names.begin();
+  if (index == static_cast<std::ptrdiff_t>(phase_names.size())) phase_names.push_back(material);
+  return static_cast<std::uint8_t>(index);
+}
+
 // [phases.fibres]: the random array's cylinders, appended to the inclusions. It fills a cell that
 // is periodic across the fibres.
 void read_fibre_array(const Config& c, RunSettings& s, std::vector<std::string>& phase_names, Problems& problems) {
@@ -423,33 +439,21 @@ void read_fibre_array(const Config& c, RunSettings& s, std::vector<std::string>&
                  "normal to phases.fibres.axis");
     return;
   }
-  const std::string material = c.string("phases.fibres.material");
-  const auto names = c.names("materials");
-  if (std::find(names.begin(), names.end(), material) == names.end()) {
-    problems.add(c.where("phases.fibres.material"), "phases.fibres.material",
-                 fmt::format("no material named '{}' (defined: {})", material, fmt::join(names, ", ")));
-    return;
-  }
-  const auto it = std::find(phase_names.begin(), phase_names.end(), material);
-  const auto phase = static_cast<std::uint8_t>(it - phase_names.begin());
-  if (it == phase_names.end()) phase_names.push_back(material);
+  const std::optional<std::uint8_t> phase = phase_of_material(c, "phases.fibres.material", phase_names, problems);
+  if (!phase) return;
   try {
     s.fibre_array = random_fibre_array(s.packing.common.box, f);
   } catch (const UserError& e) {
     problems.add(c.where("phases.fibres"), "phases.fibres", e.what());
     return;
   }
-  for (Inclusion& inc : fibre_inclusions(*s.fibre_array, s.packing.common.box, phase, c.string("phases.fibres.name")))
+  for (Inclusion& inc : fibre_inclusions(*s.fibre_array, s.packing.common.box, *phase, c.string("phases.fibres.name")))
     s.inclusions.push_back(std::move(inc));
 }
 
 // The materials in phase order (the default first, then each inclusion's, once each), the
 // inclusions, the mixing rules and the materials to calibrate.
 void read_phases(const Config& c, RunSettings& s, Problems& problems) {
-  const auto names = c.names("materials");
-  const auto exists = [&](const std::string& name) {
-    return std::find(names.begin(), names.end(), name) != names.end();
-  };
   std::vector<std::string> phase_names;
   if (!default_material_exists(c, problems)) return;
   phase_names.push_back(c.string("phases.default"));
@@ -457,15 +461,9 @@ void read_phases(const Config& c, RunSettings& s, Problems& problems) {
     const std::string key = fmt::format("phases.inclusions.{}.", k);
     Inclusion inc;
     inc.name = c.has(key + "name") ? c.string(key + "name") : fmt::format("inclusion_{}", k);
-    const std::string& material = c.string(key + "material");
-    if (!exists(material)) {
-      problems.add(c.where(key + "material"), key + "material",
-                   fmt::format("no material named '{}' (defined: {})", material, fmt::join(names, ", ")));
-      continue;
-    }
-    const auto it = std::find(phase_names.begin(), phase_names.end(), material);
-    inc.phase = static_cast<std::uint8_t>(it - phase_names.begin());
-    if (it == phase_names.end()) phase_names.push_back(material);
+    const std::optional<std::uint8_t> phase = phase_of_material(c, key + "material", phase_names, problems);
+    if (!phase) continue;
+    inc.phase = *phase;
     inc.shape = read_shape(c, key, problems);
     s.inclusions.push_back(inc);
   }

@@ -116,7 +116,6 @@ SolveOutcome solve_static_increments(const RunSettings& s, Model& model, RunBoun
     for (int a = 0; a < 3; ++a)
       if (model.cell.periodic[static_cast<std::size_t>(a)] && o.temperature_change != 0)
         o.cte[a] = model.cell.strain[a] / o.temperature_change;
-    compute_bond_loads(model.particles, model.bonds, {});
     o.cell = CellResult{model.cell.periodic, model.cell.strain, cell_mean_stress(model), cell->stiffness(),
                         cell->setup_solves()};
   }

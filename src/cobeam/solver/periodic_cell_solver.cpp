@@ -9,7 +9,6 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/core/parallel.hpp"
-#include "cobeam/physics/bond_kernel.hpp"
 
 namespace cobeam {
 namespace {
@@ -29,17 +28,6 @@ void equilibrium(Model& m, const Constraints& c, double time, const StaticOption
                                 "{:.3g} > tolerance {:.3g}); raise static.max_newton_iterations or "
                                 "static.max_linear_iterations",
                                 std::max(r.last.residual, r.last.moment_residual), o.residual_tolerance));
-  compute_bond_loads(m.particles, m.bonds, {});
-}
-
-double mean_bond_force(const Bonds& b) {
-  double count = 0;
-  const double sum = deterministic_sum(static_cast<std::ptrdiff_t>(b.size()), [&](std::ptrdiff_t e) {
-    const auto k = static_cast<std::size_t>(e);
-    return b.broken[k] ? 0.0 : b.force_on_i[k].norm();
-  });
-  for (std::uint8_t broken : b.broken) count += broken ? 0 : 1;
-  return count > 0 ? sum / count : 0.0;
 }
 
 }  // namespace

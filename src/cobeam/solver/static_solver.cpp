@@ -23,27 +23,6 @@ void evaluate_loads(Model& m) {
   gather_bond_loads(m.bonds, m.incidence, m.particles);
 }
 
-double mean_bond_force(const Bonds& b) {
-  struct Sum {
-    double force = 0, count = 0;
-    Sum& operator+=(const Sum& o) {
-      force += o.force;
-      count += o.count;
-      return *this;
-    }
-  };
-  const Sum s = chunked_sum(static_cast<std::ptrdiff_t>(b.size()), Sum{}, [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
-    Sum acc;
-    for (std::ptrdiff_t k = lo; k < hi; ++k) {
-      if (b.broken[static_cast<std::size_t>(k)]) continue;
-      acc.force += b.force_on_i[static_cast<std::size_t>(k)].norm();
-      acc.count += 1;
-    }
-    return acc;
-  });
-  return s.count > 0 ? s.force / s.count : 0.0;
-}
-
 struct Measure {
   double force = 0, moment = 0;  // max |F|, max |M| (or |M| / l) over free unknowns
   Measure& operator+=(const Measure& o) {
@@ -259,6 +238,27 @@ void newton_iterations(Model& model, const NewtonSystem& sys, const StaticOption
 }
 
 }  // namespace
+
+double mean_bond_force(const Bonds& b) {
+  struct Sum {
+    double force = 0, count = 0;
+    Sum& operator+=(const Sum& o) {
+      force += o.force;
+      count += o.count;
+      return *this;
+    }
+  };
+  const Sum s = chunked_sum(static_cast<std::ptrdiff_t>(b.size()), Sum{}, [&](std::ptrdiff_t lo, std::ptrdiff_t hi) {
+    Sum acc;
+    for (std::ptrdiff_t k = lo; k < hi; ++k) {
+      if (b.broken[static_cast<std::size_t>(k)]) continue;
+      acc.force += b.force_on_i[static_cast<std::size_t>(k)].norm();
+      acc.count += 1;
+    }
+    return acc;
+  });
+  return s.count > 0 ? s.force / s.count : 0.0;
+}
 
 StaticResult solve_static(Model& model, const Constraints& constraints, double time, const StaticOptions& o) {
   const auto t_setup = std::chrono::steady_clock::now();

@@ -61,6 +61,10 @@ struct StaticResult {
   MultigridStats multigrid;
 };
 
+/// The mean |f_i| over the intact bonds, from the bond loads as stored (0 without one): the force
+/// scale the residual is measured against.
+double mean_bond_force(const Bonds& bonds);
+
 /// Moves `model` to equilibrium at its particles' temperature field (Particles::temperature) with
 /// the constraints' prescribed displacements evaluated at `time`. On return the particles hold the
 /// equilibrium positions and orientations with zero velocities, and force/torque hold the bond
