@@ -86,6 +86,8 @@ struct Run {
   double seconds = 0, setup_seconds = 0, residual = 0;
   long long steps = 0;
   int newton = 0, linear = 0, levels = 0;
+  double matrix_mib = 0, preconditioner_mib = 0;  // the static solver's own figures
+  std::string multigrid;                           // nodes / blocks per level
   bool converged = false;
 };
 
@@ -129,7 +131,11 @@ Run static_thermal(Model& m, const Constraints& c, double dT, double tolerance) 
   r.newton = s.newton_iterations;
   r.linear = s.linear_iterations;
   r.levels = static_cast<int>(s.multigrid.nodes.size());
+  r.matrix_mib = static_cast<double>(s.matrix_bytes) / (1 << 20);
+  r.preconditioner_mib = static_cast<double>(s.preconditioner_bytes) / (1 << 20);
   r.converged = s.converged;
+  for (std::size_t l = 0; l < s.multigrid.nodes.size(); ++l)
+    r.multigrid += (l ? ", " : "") + std::to_string(s.multigrid.nodes[l]) + "/" + std::to_string(s.multigrid.blocks[l]);
   return r;
 }
 
@@ -222,9 +228,11 @@ int main(int argc, char** argv) {
       "{\"case\": \"%s\", \"solver\": \"%s\", \"particles\": %zu, \"bonds\": %zu, \"threads\": %d, "
       "\"tolerance\": %g, \"converged\": %s, \"residual\": %.3e, \"seconds\": %.3f, \"setup_seconds\": %.3f, "
       "\"steps\": %lld, \"newton\": %d, \"cg\": %d, \"levels\": %d, \"youngs_modulus\": %.8e, \"poisson_ratio\": %.8f, "
-      "\"cte\": [%.8e, %.8e, %.8e], \"model_peak_mib\": %.1f, \"peak_mib\": %.1f}\n",
+      "\"cte\": [%.8e, %.8e, %.8e], \"model_peak_mib\": %.1f, \"peak_mib\": %.1f, "
+      "\"matrix_mib\": %.1f, \"preconditioner_mib\": %.1f, \"multigrid\": \"%s\"}\n",
       problem.c_str(), solver.c_str(), m.particles.size(), m.bonds.size(), threads, tolerance,
       r.converged ? "true" : "false", r.residual, r.seconds, r.setup_seconds, r.steps, r.newton, r.linear, r.levels,
-      youngs, poisson, cte.x(), cte.y(), cte.z(), model_mib, peak_rss_mib());
+      youngs, poisson, cte.x(), cte.y(), cte.z(), model_mib, peak_rss_mib(), r.matrix_mib, r.preconditioner_mib,
+      r.multigrid.c_str());
   return r.converged ? 0 : 1;
 }

@@ -41,17 +41,9 @@ struct TransposedPattern {
 void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y);
 /// r = b - A x
 void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& r);
-/// A B
-BlockSparseMatrix multiply(const BlockSparseMatrix& a, const BlockSparseMatrix& b);
 TransposedPattern transpose_pattern(const BlockSparseMatrix& a);
 /// y = A^T x, A^T given by `t = transpose_pattern(a)`.
 void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y);
-/// A^T B
-BlockSparseMatrix multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t,
-                                      const BlockSparseMatrix& b);
-/// The inverses of the diagonal blocks (block Jacobi); the pseudo-inverse of a block that is
-/// singular (eigenvalues below 1e-12 of the largest diagonal entry count as zero).
-std::vector<Mat6> inverse_diagonal_blocks(const BlockSparseMatrix& a);
 /// z_i = D_i x_i per block row.
 void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z);
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "cobeam/model/model.hpp"
-#include "cobeam/solver/lattice_stiffness.hpp"
+#include "cobeam/solver/lattice_tangent.hpp"
 
 namespace cobeam {
 

@@ -24,12 +24,12 @@ double start_entry(std::uint64_t i) {
 
 // Largest eigenvalue of D^-1 A (real and positive: it is similar to D^-1/2 A D^-1/2), by power
 // iteration; 15 steps give it to a few per cent, and the callers add a 10 % margin.
-double largest_eigenvalue(const BlockSparseMatrix& a, const std::vector<Mat6>& inverse_diagonal) {
-  Vector v(static_cast<Eigen::Index>(6 * a.rows)), w;
+double largest_eigenvalue(const BlockOperator& a, const std::vector<Mat6>& inverse_diagonal) {
+  Vector v(static_cast<Eigen::Index>(6 * a.rows())), w;
   for (Eigen::Index i = 0; i < v.size(); ++i) v[i] = start_entry(static_cast<std::uint64_t>(i));
   double lambda = 0;
   for (int it = 0; it < 15; ++it) {
-    multiply(a, v, w);
+    a.multiply(v, w);
     multiply_blocks(inverse_diagonal, w, w);
     const double norm_v = std::sqrt(dot(v, v)), norm_w = std::sqrt(dot(w, w));
     if (norm_w == 0) break;
@@ -164,8 +164,8 @@ Tentative tentative_prolongator(const std::vector<Vec3>& x, const std::vector<Ma
 
 // P = P_t - omega D^-1 A P_t, omega = 4 / (3 lambda_max(D^-1 A)): damps the high-energy part of
 // each coarse basis function, which is what makes the aggregation converge uniformly.
-BlockSparseMatrix smooth_prolongator(const BlockSparseMatrix& a, const std::vector<Mat6>& inverse_diagonal,
-                                     double lambda_max, const BlockSparseMatrix& tentative) {
+BlockSparseMatrix smooth_prolongator(const BlockOperator& a, const std::vector<Mat6>& inverse_diagonal,
+                                     double lambda_max, BlockSparseMatrix tentative) {
   BlockSparseMatrix p = multiply(a, tentative);
   const double omega = 4.0 / (3.0 * lambda_max);
   const auto rows = static_cast<std::ptrdiff_t>(p.rows);
@@ -195,7 +195,7 @@ void fill_unused_diagonal(BlockSparseMatrix& a) {
 
 }  // namespace
 
-SmoothedAggregation::SmoothedAggregation(const BlockSparseMatrix& fine, const std::vector<Vec3>& coordinates,
+SmoothedAggregation::SmoothedAggregation(const BlockOperator& fine, const std::vector<Vec3>& coordinates,
                                          const Vec3& mode_centre, std::vector<Mat6> near_null,
                                          const Eigen::Matrix<double, 6, Eigen::Dynamic>& singular_modes,
                                          const MultigridOptions& options)
@@ -205,45 +205,48 @@ SmoothedAggregation::SmoothedAggregation(const BlockSparseMatrix& fine, const st
   levels_.back().a = &fine;
   for (;;) {
     Level& level = levels_.back();
-    const BlockSparseMatrix& a = *level.a;
+    const BlockOperator& a = *level.a;
     level.inverse_diagonal = inverse_diagonal_blocks(a);
     level.lambda_max = largest_eigenvalue(a, level.inverse_diagonal);
-    stats_.nodes.push_back(a.rows);
+    stats_.nodes.push_back(a.rows());
     stats_.blocks.push_back(a.blocks());
     if (level.owned) stats_.bytes += level.owned->bytes();
     stats_.bytes += level.inverse_diagonal.size() * sizeof(Mat6);
-    if (a.rows <= options_.coarsest_nodes || static_cast<int>(levels_.size()) >= options_.max_levels) break;
+    if (a.rows() <= options_.coarsest_nodes || static_cast<int>(levels_.size()) >= options_.max_levels) break;
     const Aggregation agg = aggregate(x, near_null, options_.aggregate_edge);
-    if (agg.count() == 0 || static_cast<double>(agg.count()) > 0.7 * static_cast<double>(a.rows)) break;
+    if (agg.count() == 0 || static_cast<double>(agg.count()) > 0.7 * static_cast<double>(a.rows())) break;
     Tentative t = tentative_prolongator(x, near_null, mode_centre, agg);
-    level.prolongation = smooth_prolongator(a, level.inverse_diagonal, level.lambda_max, t.p);
-    level.restriction = transpose_pattern(level.prolongation);
-    auto coarse = std::make_unique<BlockSparseMatrix>(
-        multiply_transposed(level.prolongation, level.restriction, multiply(a, level.prolongation)));
-    fill_unused_diagonal(*coarse);
-    stats_.bytes += level.prolongation.bytes() + level.restriction.bytes();
     x = std::move(t.coordinates);
-    near_null = std::move(t.near_null);
+    near_null = std::move(t.near_null);  // the finer level's are no longer needed
+    level.prolongation = smooth_prolongator(a, level.inverse_diagonal, level.lambda_max, std::move(t.p));
+    level.restriction = transpose_pattern(level.prolongation);
+    BlockSparseMatrix galerkin = galerkin_product(level.prolongation, level.restriction, a);
+    fill_unused_diagonal(galerkin);
+    auto coarse = std::make_unique<StoredBlocks>(std::move(galerkin));
+    stats_.bytes += level.prolongation.bytes() + level.restriction.bytes();
     Level next;
     next.a = coarse.get();
     next.owned = std::move(coarse);
     levels_.push_back(std::move(next));
   }
   // The coarsest level: a dense Cholesky factor when small enough, else smoothing alone.
-  const BlockSparseMatrix& a = *levels_.back().a;
-  if (6 * a.rows <= 3000) {
-    const auto size = static_cast<Eigen::Index>(6 * a.rows);
+  const BlockOperator& a = *levels_.back().a;
+  if (6 * a.rows() <= 3000) {
+    const auto size = static_cast<Eigen::Index>(6 * a.rows());
     Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(size, size);
-    for (std::size_t r = 0; r < a.rows; ++r)
-      for (std::size_t e = a.row_start[r]; e < a.row_start[r + 1]; ++e)
-        dense.block<6, 6>(6 * static_cast<Eigen::Index>(r), 6 * static_cast<Eigen::Index>(a.column[e])) = a.block[e];
+    RowBlocks row;
+    for (std::size_t r = 0; r < a.rows(); ++r) {
+      a.row_blocks(r, row);
+      for (const auto& [c, blk] : row)
+        dense.block<6, 6>(6 * static_cast<Eigen::Index>(r), 6 * static_cast<Eigen::Index>(c)) += blk;
+    }
     dense = 0.5 * (dense + dense.transpose()).eval();
     if (singular_modes.cols() > 0) {
       // A free body: the coarse rigid motions span the null space. Adding sigma Q Q^T (Q an
       // orthonormal basis of them) makes the matrix definite without changing its action on
       // vectors orthogonal to them, which is all the outer iteration ever feeds it.
       Eigen::MatrixXd null(size, singular_modes.cols());
-      for (std::size_t r = 0; r < a.rows; ++r)
+      for (std::size_t r = 0; r < a.rows(); ++r)
         null.middleRows(6 * static_cast<Eigen::Index>(r), 6) = near_null[r] * singular_modes;
       const Eigen::HouseholderQR<Eigen::MatrixXd> qr(null);
       const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(size, singular_modes.cols());
@@ -270,7 +273,7 @@ SmoothedAggregation::SmoothedAggregation(const BlockSparseMatrix& fine, const st
 }
 
 void SmoothedAggregation::smooth(const Level& level, const Vector& b, Vector& x, bool zero_start) const {
-  const BlockSparseMatrix& a = *level.a;
+  const BlockOperator& a = *level.a;
   const double upper = level.lambda_max, lower = upper / options_.smoothing_ratio;
   const double theta = 0.5 * (upper + lower), delta = 0.5 * (upper - lower), sigma = theta / delta;
   double rho = 1.0 / sigma;
@@ -278,14 +281,14 @@ void SmoothedAggregation::smooth(const Level& level, const Vector& b, Vector& x,
     x.setZero(b.size());
     level.r = b;
   } else {
-    residual(a, x, b, level.r);
+    a.residual(x, b, level.r);
   }
   multiply_blocks(level.inverse_diagonal, level.r, level.d);
   level.d /= theta;
   for (int k = 1;; ++k) {
     axpy(1.0, level.d, x);
     if (k >= options_.smoother_degree) break;
-    multiply(a, level.d, level.z);
+    a.multiply(level.d, level.z);
     axpy(-1.0, level.z, level.r);
     const double rho_next = 1.0 / (2.0 * sigma - rho);
     multiply_blocks(level.inverse_diagonal, level.r, level.z);
@@ -308,7 +311,7 @@ void SmoothedAggregation::cycle(std::size_t l, const Vector& b, Vector& x) const
     return;
   }
   smooth(level, b, x, true);
-  residual(*level.a, x, b, level.r);
+  level.a->residual(x, b, level.r);
   multiply_transposed(level.prolongation, level.restriction, level.r, level.coarse_b);
   cycle(l + 1, level.coarse_b, level.coarse_x);
   multiply(level.prolongation, level.coarse_x, level.z);

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "cobeam/core/vec.hpp"
-#include "cobeam/solver/block_sparse_matrix.hpp"
+#include "cobeam/solver/block_operator.hpp"
 
 namespace cobeam {
 
@@ -40,7 +40,7 @@ class SmoothedAggregation {
   /// its unknowns, zero where not free; columns: translation, rotation about `mode_centre`).
   /// `singular_modes` (6 x m) are the combinations of those columns that are free rigid motions
   /// of the whole body (the null space of `fine`); the coarsest solve regularises them.
-  SmoothedAggregation(const BlockSparseMatrix& fine, const std::vector<Vec3>& coordinates, const Vec3& mode_centre,
+  SmoothedAggregation(const BlockOperator& fine, const std::vector<Vec3>& coordinates, const Vec3& mode_centre,
                       std::vector<Mat6> near_null, const Eigen::Matrix<double, 6, Eigen::Dynamic>& singular_modes,
                       const MultigridOptions& options = {});
 
@@ -50,8 +50,8 @@ class SmoothedAggregation {
 
  private:
   struct Level {
-    const BlockSparseMatrix* a = nullptr;
-    std::unique_ptr<BlockSparseMatrix> owned;  // coarse levels own their matrix
+    const BlockOperator* a = nullptr;
+    std::unique_ptr<StoredBlocks> owned;  // coarse levels own their matrix
     std::vector<Mat6> inverse_diagonal;
     double lambda_max = 0;
     BlockSparseMatrix prolongation;  // to this level from the next coarser one

@@ -8,7 +8,7 @@
 #include "cobeam/core/error.hpp"
 #include "cobeam/core/log.hpp"
 #include "cobeam/physics/bond_law.hpp"
-#include "cobeam/solver/lattice_stiffness.hpp"
+#include "cobeam/solver/lattice_tangent.hpp"
 #include "cobeam/solver/rigid_modes.hpp"
 
 namespace cobeam {
@@ -76,7 +76,7 @@ void move_particles(Particles& p, double scale, const Vector& delta) {
 
 class Preconditioner {
  public:
-  Preconditioner(const BlockSparseMatrix& a, const Particles& p, const FreeMask& free, const RigidModes& modes,
+  Preconditioner(const LatticeTangent& a, const Particles& p, const FreeMask& free, const RigidModes& modes,
                  const StaticOptions& o)
       : free_(free), modes_(modes) {
     if (o.preconditioner == StaticPreconditioner::block_jacobi) {
@@ -134,7 +134,7 @@ double largest_load(const Vector& r) {
 /// Preconditioned conjugate gradients for A x = b from x = 0, with b and every search direction
 /// kept orthogonal to the free rigid motions (A's null space). Stops when the largest particle
 /// load of the residual is below `goal`.
-LinearSolve conjugate_gradients(const BlockSparseMatrix& a, const Preconditioner& m, const RigidModes& modes,
+LinearSolve conjugate_gradients(const LatticeTangent& a, const Preconditioner& m, const RigidModes& modes,
                                 const Vector& b, Vector& x, double goal, int max_iterations) {
   LinearSolve out;
   x.setZero(b.size());
@@ -146,7 +146,7 @@ LinearSolve conjugate_gradients(const BlockSparseMatrix& a, const Preconditioner
   Vector p = z;
   double rz = dot(r, z);
   for (int it = 1; it <= max_iterations; ++it) {
-    multiply(a, p, q);
+    a.multiply(p, q);
     const double curvature = dot(p, q);
     if (!(curvature > 0)) {  // only round-off can do this to a positive (semi-)definite operator
       log::warn("static solve: conjugate gradients lost positive curvature after {} iterations", it - 1);
@@ -169,7 +169,7 @@ LinearSolve conjugate_gradients(const BlockSparseMatrix& a, const Preconditioner
 // What every Newton step of solve_static reuses: the start state's stiffness restricted to the
 // free unknowns, its preconditioner and rigid modes, the mask and the length scale.
 struct NewtonSystem {
-  const BlockSparseMatrix& matrix;
+  const LatticeTangent& matrix;
   const Preconditioner& preconditioner;
   const RigidModes& modes;
   const FreeMask& free;
@@ -322,15 +322,14 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
     enforced_position = p.position;
     p.position = entry_position;
   }
-  BlockSparseMatrix a = assemble_lattice_stiffness(model, scale);
+  const LatticeTangent a(model, free, scale);
   if (lifted) {
     Vector lifted_load;
-    multiply(a, lift, lifted_load);
+    a.multiply_unrestricted(lift, lifted_load);
     rhs -= lifted_load;
     zero_fixed(free, rhs);
   }
   lift.resize(0);
-  restrict_to_free(a, free);
   // The rigid motions and the multigrid's near-null space at the same state, so that they are
   // exactly the null space of this stiffness.
   const RigidModes modes(model, free, scale);
