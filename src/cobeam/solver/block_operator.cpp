@@ -58,6 +58,7 @@ class RowAccumulator {
   }
   const std::vector<std::uint32_t>& columns() const { return columns_; }
   const std::vector<Mat6>& blocks() const { return blocks_; }
+  std::vector<Mat6>& blocks() { return blocks_; }
   void clear() {
     for (std::uint32_t c : columns_) slot_[c] = kUnseen;
     columns_.clear();
@@ -71,11 +72,13 @@ class RowAccumulator {
 };
 
 // Row r of A B into `acc`, from A's row blocks (`buffer` is scratch).
-COBEAM_INLINE void product_row_for(const BlockOperator& a, const BlockSparseMatrix& b, std::size_t r,
+template <class Block>
+COBEAM_INLINE void product_row_for(const BlockOperator& a, const BlockSparse<Block>& b, std::size_t r,
                                    RowBlocks& buffer, RowAccumulator& acc) {
   a.row_blocks(r, buffer);
   for (const auto& [k, left] : buffer)
-    for (std::size_t f = b.row_start[k]; f < b.row_start[k + 1]; ++f) acc.add(b.column[f], left * b.block[f]);
+    for (std::size_t f = b.row_start[k]; f < b.row_start[k + 1]; ++f)
+      acc.add(b.column[f], left * b.block[f].template cast<double>());
 }
 
 // acc += left * block[f] for f in [lo, hi), into the columns column[f].
@@ -87,6 +90,10 @@ COBEAM_INLINE void add_products_for(const Mat6& left, const std::vector<std::uin
 
 COBEAM_CPU_VERSIONS(product_row,
                     (const BlockOperator& a, const BlockSparseMatrix& b, std::size_t r, RowBlocks& buffer,
+                     RowAccumulator& acc),
+                    product_row_for(a, b, r, buffer, acc))
+COBEAM_CPU_VERSIONS(product_row,
+                    (const BlockOperator& a, const SinglePrecisionBlocks& b, std::size_t r, RowBlocks& buffer,
                      RowAccumulator& acc),
                     product_row_for(a, b, r, buffer, acc))
 COBEAM_CPU_VERSIONS(add_products,
@@ -124,9 +131,9 @@ struct RowsByRow {
 }  // namespace
 
 // Two passes over the rows (count, then fill in place), so that the product is held once.
-BlockSparseMatrix multiply(const BlockOperator& a, const BlockSparseMatrix& b) {
+SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparseMatrix& b, const RowFinish& finish) {
   COBEAM_VERIFY(a.rows() == b.rows, a.rows() << " vs " << b.rows);
-  BlockSparseMatrix c;
+  SinglePrecisionBlocks c;
   c.rows = a.rows();
   c.cols = b.cols;
   c.row_start.assign(c.rows + 1, 0);
@@ -143,8 +150,9 @@ BlockSparseMatrix multiply(const BlockOperator& a, const BlockSparseMatrix& b) {
         if (pass == 0) {
           c.row_start[rr + 1] = acc.columns().size();
         } else {
+          finish(rr, acc.columns(), acc.blocks());
           std::copy(acc.columns().begin(), acc.columns().end(), c.column.begin() + static_cast<std::ptrdiff_t>(c.row_start[rr]));
-          std::copy(acc.blocks().begin(), acc.blocks().end(), c.block.begin() + static_cast<std::ptrdiff_t>(c.row_start[rr]));
+          for (std::size_t e = 0; e < acc.blocks().size(); ++e) c.block[c.row_start[rr] + e] = acc.blocks()[e].cast<float>();
         }
         acc.clear();
       }
@@ -163,7 +171,7 @@ BlockSparseMatrix multiply(const BlockOperator& a, const BlockSparseMatrix& b) {
 // numbered in node order, so spatially close); a group forms the rows of A P its columns need
 // once, then its own rows. Each coarse row is summed in the same order whatever the grouping or
 // the thread, and A P is never held whole (it has about twice the blocks of P).
-BlockSparseMatrix galerkin_product(const BlockSparseMatrix& p, const TransposedPattern& pt, const BlockOperator& a) {
+BlockSparseMatrix galerkin_product(const SinglePrecisionBlocks& p, const TransposedPattern& pt, const BlockOperator& a) {
   COBEAM_VERIFY(a.rows() == p.rows && pt.rows == p.cols, "shapes " << a.rows() << ", " << p.rows << ", " << pt.rows);
   constexpr std::size_t group = 16;
   const std::size_t coarse = p.cols;
@@ -200,7 +208,7 @@ BlockSparseMatrix galerkin_product(const BlockSparseMatrix& p, const TransposedP
       }
       for (std::size_t c = lo; c < hi; ++c) {
         for (std::size_t e = pt.row_start[c]; e < pt.row_start[c + 1]; ++e) {
-          const Mat6 left = p.block[pt.source[e]].transpose();
+          const Mat6 left = p.block[pt.source[e]].cast<double>().transpose();
           const std::uint32_t s = local[pt.column[e]];
           add_products(left, column, block, start[s], start[s + 1], row);
         }

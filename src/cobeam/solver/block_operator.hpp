@@ -5,6 +5,7 @@
 // level). Every implementation computes each output row in one thread, in an order fixed by the
 // data, so no result depends on the thread count.
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -58,11 +59,15 @@ class StoredBlocks final : public BlockOperator {
 /// (eigenvalues below 1e-12 of the largest diagonal entry of all blocks count as zero).
 std::vector<Mat6> inverse_diagonal_blocks(const BlockOperator& a);
 
-/// C = A B, B stored (columns of a row in the order they are first met).
-BlockSparseMatrix multiply(const BlockOperator& a, const BlockSparseMatrix& b);
+/// Changes row r of a product (its columns, its blocks) before it is stored.
+using RowFinish = std::function<void(std::size_t r, const std::vector<std::uint32_t>& columns, std::vector<Mat6>& blocks)>;
+
+/// C = A B (columns of a row in the order they are first met), each row passed through `finish`
+/// in double precision and then stored rounded to single precision.
+SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparseMatrix& b, const RowFinish& finish);
 
 /// The Galerkin product P^T A P, with A P formed a few coarse rows at a time and never whole.
-BlockSparseMatrix galerkin_product(const BlockSparseMatrix& p, const TransposedPattern& p_transposed,
+BlockSparseMatrix galerkin_product(const SinglePrecisionBlocks& p, const TransposedPattern& p_transposed,
                                    const BlockOperator& a);
 
 }  // namespace cobeam

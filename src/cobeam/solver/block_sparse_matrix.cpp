@@ -9,12 +9,13 @@ namespace cobeam {
 namespace {
 
 // y = A x (b null) or b - A x over the rows [lo, hi).
-COBEAM_INLINE void product_rows(const BlockSparseMatrix& a, const Vector& x, const Vector* b, Vector& y,
+template <class Block>
+COBEAM_INLINE void product_rows(const BlockSparse<Block>& a, const Vector& x, const Vector* b, Vector& y,
                                 std::ptrdiff_t lo, std::ptrdiff_t hi) {
   for (std::ptrdiff_t r = lo; r < hi; ++r) {
     Vec6 s = Vec6::Zero();
     for (std::size_t e = a.row_start[r]; e < a.row_start[r + 1]; ++e)
-      s.noalias() += a.block[e] * x.segment<6>(6 * static_cast<Eigen::Index>(a.column[e]));
+      s.noalias() += a.block[e].template cast<double>() * x.segment<6>(6 * static_cast<Eigen::Index>(a.column[e]));
     if (b)
       y.segment<6>(6 * r) = b->segment<6>(6 * r) - s;
     else
@@ -22,12 +23,14 @@ COBEAM_INLINE void product_rows(const BlockSparseMatrix& a, const Vector& x, con
   }
 }
 
-COBEAM_INLINE void transposed_rows(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y,
+template <class Block>
+COBEAM_INLINE void transposed_rows(const BlockSparse<Block>& a, const TransposedPattern& t, const Vector& x, Vector& y,
                                    std::ptrdiff_t lo, std::ptrdiff_t hi) {
   for (std::ptrdiff_t r = lo; r < hi; ++r) {
     Vec6 s = Vec6::Zero();
     for (std::size_t e = t.row_start[r]; e < t.row_start[r + 1]; ++e)
-      s.noalias() += a.block[t.source[e]].transpose() * x.segment<6>(6 * static_cast<Eigen::Index>(t.column[e]));
+      s.noalias() += a.block[t.source[e]].template cast<double>().transpose() *
+                     x.segment<6>(6 * static_cast<Eigen::Index>(t.column[e]));
     y.segment<6>(6 * r) = s;
   }
 }
@@ -42,6 +45,14 @@ COBEAM_CPU_VERSIONS(product_chunk,
                     (const BlockSparseMatrix& a, const Vector& x, const Vector* b, Vector& y, std::ptrdiff_t lo,
                      std::ptrdiff_t hi),
                     product_rows(a, x, b, y, lo, hi))
+COBEAM_CPU_VERSIONS(product_chunk,
+                    (const SinglePrecisionBlocks& a, const Vector& x, const Vector* b, Vector& y, std::ptrdiff_t lo,
+                     std::ptrdiff_t hi),
+                    product_rows(a, x, b, y, lo, hi))
+COBEAM_CPU_VERSIONS(transposed_chunk,
+                    (const SinglePrecisionBlocks& a, const TransposedPattern& t, const Vector& x, Vector& y,
+                     std::ptrdiff_t lo, std::ptrdiff_t hi),
+                    transposed_rows(a, t, x, y, lo, hi))
 COBEAM_CPU_VERSIONS(transposed_chunk,
                     (const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y,
                      std::ptrdiff_t lo, std::ptrdiff_t hi),
@@ -52,12 +63,29 @@ COBEAM_CPU_VERSIONS(diagonal_chunk,
 
 }  // namespace
 
-void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y) {
+namespace {
+
+template <class Block>
+void multiply_any(const BlockSparse<Block>& a, const Vector& x, Vector& y) {
   COBEAM_VERIFY(x.size() == static_cast<Eigen::Index>(6 * a.cols), "x size " << x.size());
   y.resize(static_cast<Eigen::Index>(6 * a.rows));
   for_each_chunk(static_cast<std::ptrdiff_t>(a.rows),
                  [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { product_chunk(a, x, nullptr, y, lo, hi); });
 }
+
+template <class Block>
+void multiply_transposed_any(const BlockSparse<Block>& a, const TransposedPattern& t, const Vector& x, Vector& y) {
+  COBEAM_VERIFY(x.size() == static_cast<Eigen::Index>(6 * t.cols), "x size " << x.size());
+  y.resize(static_cast<Eigen::Index>(6 * t.rows));
+  for_each_chunk(static_cast<std::ptrdiff_t>(t.rows),
+                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { transposed_chunk(a, t, x, y, lo, hi); });
+}
+
+}  // namespace
+
+void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y) { multiply_any(a, x, y); }
+void multiply(const SinglePrecisionBlocks& a, const Vector& x, Vector& y) { multiply_any(a, x, y); }
+
 
 void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& out) {
   out.resize(static_cast<Eigen::Index>(6 * a.rows));
@@ -65,7 +93,8 @@ void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vect
                  [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { product_chunk(a, x, &b, out, lo, hi); });
 }
 
-TransposedPattern transpose_pattern(const BlockSparseMatrix& a) {
+template <class Block>
+TransposedPattern transpose_pattern(const BlockSparse<Block>& a) {
   TransposedPattern t;
   t.rows = a.cols;
   t.cols = a.rows;
@@ -85,12 +114,14 @@ TransposedPattern transpose_pattern(const BlockSparseMatrix& a) {
   }
   return t;
 }
+template TransposedPattern transpose_pattern(const BlockSparseMatrix&);
+template TransposedPattern transpose_pattern(const SinglePrecisionBlocks&);
 
 void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y) {
-  COBEAM_VERIFY(x.size() == static_cast<Eigen::Index>(6 * t.cols), "x size " << x.size());
-  y.resize(static_cast<Eigen::Index>(6 * t.rows));
-  for_each_chunk(static_cast<std::ptrdiff_t>(t.rows),
-                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { transposed_chunk(a, t, x, y, lo, hi); });
+  multiply_transposed_any(a, t, x, y);
+}
+void multiply_transposed(const SinglePrecisionBlocks& a, const TransposedPattern& t, const Vector& x, Vector& y) {
+  multiply_transposed_any(a, t, x, y);
 }
 
 void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z) {

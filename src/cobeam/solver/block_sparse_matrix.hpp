@@ -11,17 +11,24 @@
 
 namespace cobeam {
 
-struct BlockSparseMatrix {
+using Mat6f = Eigen::Matrix<float, 6, 6>;
+
+template <class Block>
+struct BlockSparse {
   std::size_t rows = 0, cols = 0;      // in blocks
   std::vector<std::size_t> row_start;  // rows + 1
   std::vector<std::uint32_t> column;   // within a row in an order fixed by the data (not always sorted)
-  std::vector<Mat6, LargePageAllocator<Mat6>> block;
+  std::vector<Block, LargePageAllocator<Block>> block;
 
   std::size_t blocks() const { return block.size(); }
   std::size_t bytes() const {
-    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) + block.size() * sizeof(Mat6);
+    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) + block.size() * sizeof(Block);
   }
 };
+using BlockSparseMatrix = BlockSparse<Mat6>;
+/// Single-precision blocks (half the memory and traffic), products still summed in double: the
+/// multigrid's prolongators.
+using SinglePrecisionBlocks = BlockSparse<Mat6f>;
 
 /// The pattern of A^T over A's own blocks (12 bytes an entry instead of 292): what a restriction
 /// P^T needs without a second copy of P.
@@ -39,11 +46,14 @@ struct TransposedPattern {
 
 /// y = A x (x has 6 cols entries, y gets 6 rows entries).
 void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y);
+void multiply(const SinglePrecisionBlocks& a, const Vector& x, Vector& y);
 /// r = b - A x
 void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& r);
-TransposedPattern transpose_pattern(const BlockSparseMatrix& a);
+template <class Block>
+TransposedPattern transpose_pattern(const BlockSparse<Block>& a);
 /// y = A^T x, A^T given by `t = transpose_pattern(a)`.
 void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y);
+void multiply_transposed(const SinglePrecisionBlocks& a, const TransposedPattern& t, const Vector& x, Vector& y);
 /// z_i = D_i x_i per block row.
 void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z);
 

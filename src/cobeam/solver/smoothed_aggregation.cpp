@@ -163,24 +163,22 @@ Tentative tentative_prolongator(const std::vector<Vec3>& x, const std::vector<Ma
 }
 
 // P = P_t - omega D^-1 A P_t, omega = 4 / (3 lambda_max(D^-1 A)): damps the high-energy part of
-// each coarse basis function, which is what makes the aggregation converge uniformly.
-BlockSparseMatrix smooth_prolongator(const BlockOperator& a, const std::vector<Mat6>& inverse_diagonal,
-                                     double lambda_max, BlockSparseMatrix tentative) {
-  BlockSparseMatrix p = multiply(a, tentative);
+// each coarse basis function, which is what makes the aggregation converge uniformly. Stored in
+// single precision (the coarse matrix is formed from the same rounded entries, so it is exactly
+// P^T A P of the P the cycle applies).
+SinglePrecisionBlocks smooth_prolongator(const BlockOperator& a, const std::vector<Mat6>& inverse_diagonal,
+                                         double lambda_max, const BlockSparseMatrix& tentative) {
   const double omega = 4.0 / (3.0 * lambda_max);
-  const auto rows = static_cast<std::ptrdiff_t>(p.rows);
-#pragma omp parallel for schedule(static) if (rows >= parallel_min_items())
-  for (std::ptrdiff_t r = 0; r < rows; ++r) {
-    const auto rr = static_cast<std::size_t>(r);
-    const bool has_tentative = tentative.row_start[rr + 1] > tentative.row_start[rr];
-    for (std::size_t e = p.row_start[rr]; e < p.row_start[rr + 1]; ++e) {
-      Mat6 blk = -omega * inverse_diagonal[rr] * p.block[e];
-      if (has_tentative && tentative.column[tentative.row_start[rr]] == p.column[e])
-        blk += tentative.block[tentative.row_start[rr]];
-      p.block[e] = blk;
+  return multiply_rounded(a, tentative, [&](std::size_t r, const std::vector<std::uint32_t>& columns,
+                                            std::vector<Mat6>& blocks) {
+    const bool has_tentative = tentative.row_start[r + 1] > tentative.row_start[r];
+    for (std::size_t e = 0; e < blocks.size(); ++e) {
+      Mat6 blk = -omega * inverse_diagonal[r] * blocks[e];
+      if (has_tentative && tentative.column[tentative.row_start[r]] == columns[e])
+        blk += tentative.block[tentative.row_start[r]];
+      blocks[e] = blk;
     }
-  }
-  return p;
+  });
 }
 
 // Unknowns of a coarse node that no aggregate direction uses have zero rows and columns in P^T A P;
@@ -218,7 +216,8 @@ SmoothedAggregation::SmoothedAggregation(const BlockOperator& fine, const std::v
     Tentative t = tentative_prolongator(x, near_null, mode_centre, agg);
     x = std::move(t.coordinates);
     near_null = std::move(t.near_null);  // the finer level's are no longer needed
-    level.prolongation = smooth_prolongator(a, level.inverse_diagonal, level.lambda_max, std::move(t.p));
+    level.prolongation = smooth_prolongator(a, level.inverse_diagonal, level.lambda_max, t.p);
+    t.p = BlockSparseMatrix{};
     level.restriction = transpose_pattern(level.prolongation);
     BlockSparseMatrix galerkin = galerkin_product(level.prolongation, level.restriction, a);
     fill_unused_diagonal(galerkin);

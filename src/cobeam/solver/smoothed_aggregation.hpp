@@ -54,7 +54,7 @@ class SmoothedAggregation {
     std::unique_ptr<StoredBlocks> owned;  // coarse levels own their matrix
     std::vector<Mat6> inverse_diagonal;
     double lambda_max = 0;
-    BlockSparseMatrix prolongation;  // to this level from the next coarser one
+    SinglePrecisionBlocks prolongation;  // to this level from the next coarser one
     TransposedPattern restriction;   // prolongation^T
     mutable Vector x, b, r, d, z, coarse_b, coarse_x;
   };
