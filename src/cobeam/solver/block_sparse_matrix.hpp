@@ -30,8 +30,8 @@ using BlockSparseMatrix = BlockSparse<Mat6>;
 /// multigrid's prolongators.
 using SinglePrecisionBlocks = BlockSparse<Mat6f>;
 
-/// The pattern of A^T over A's own blocks (12 bytes an entry instead of 292): what a restriction
-/// P^T needs without a second copy of P.
+/// The pattern of A^T over A's own blocks (12 bytes an entry): how the Galerkin product walks P^T
+/// without a second copy of P.
 struct TransposedPattern {
   std::size_t rows = 0, cols = 0;      // of A^T
   std::vector<std::size_t> row_start;  // rows + 1
@@ -49,11 +49,11 @@ void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y);
 void multiply(const SinglePrecisionBlocks& a, const Vector& x, Vector& y);
 /// r = b - A x
 void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& r);
-template <class Block>
-TransposedPattern transpose_pattern(const BlockSparse<Block>& a);
-/// y = A^T x, A^T given by `t = transpose_pattern(a)`.
-void multiply_transposed(const BlockSparseMatrix& a, const TransposedPattern& t, const Vector& x, Vector& y);
-void multiply_transposed(const SinglePrecisionBlocks& a, const TransposedPattern& t, const Vector& x, Vector& y);
+TransposedPattern transpose_pattern(const SinglePrecisionBlocks& a);
+/// y = A^T x streaming A's rows in order: a fixed number of row slices (set by the row count
+/// alone), each summed into its own partial vector, the partials then added in slice order, so
+/// the bits do not depend on the thread count. `partials` is scratch kept between calls.
+void multiply_transposed(const SinglePrecisionBlocks& a, const Vector& x, Vector& y, std::vector<Vector>& partials);
 /// z_i = D_i x_i per block row.
 void multiply_blocks(const std::vector<Mat6>& d, const Vector& x, Vector& z);
 

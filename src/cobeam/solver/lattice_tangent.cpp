@@ -2,21 +2,11 @@
 
 #include "cobeam/model/periodic_cell.hpp"
 #include "cobeam/physics/beam_bond.hpp"
-#include "cobeam/solver/cpu_versions.hpp"
 #include "cobeam/solver/beam_tangent.hpp"
+#include "cobeam/solver/cpu_versions.hpp"
 
 namespace cobeam {
 namespace {
-
-Vec3 load3(const Vector& x, std::size_t offset) { return x.segment<3>(static_cast<Eigen::Index>(offset)); }
-
-/// Zeroes the components of (u, l theta) that `mask` does not free.
-void mask_unknowns(std::uint8_t mask, Vec3& u, Vec3& t) {
-  for (int d = 0; d < 3; ++d) {
-    if (!((mask >> d) & 1u)) u[d] = 0;
-    if (!((mask >> (3 + d)) & 1u)) t[d] = 0;
-  }
-}
 
 /// Zeroes the rows and columns of a block that the row and column masks do not free.
 void mask_block(std::uint8_t row_mask, std::uint8_t col_mask, Mat6& b) {
@@ -39,86 +29,97 @@ void zero_fixed(const FreeMask& free, Vector& v) {
   }
 }
 
-LatticeTangent::LatticeTangent(const Model& m, const FreeMask& free, double rotation_scale)
-    : bonds_(m.bonds), incidence_(m.incidence), free_(free), coefficients_(m.bonds.size()) {
-  const double s = 1.0 / rotation_scale;
-  const auto n = static_cast<std::ptrdiff_t>(bonds_.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
-    Coefficients& c = coefficients_[k];
-    c = {};
-    if (bonds_.broken[k]) continue;
-    const Vec3 d = bond_chord(m.particles, bonds_, k);
-    const double length = d.norm();
-    const Vec3 axis = d / length;
-    const double kb = bonds_.bending_stiffness[k];
-    c = {{static_cast<float>(axis.x()), static_cast<float>(axis.y()), static_cast<float>(axis.z())},
-         static_cast<float>(bonds_.axial_stiffness[k]),
-         static_cast<float>(6.0 * kb / (length * length)),
-         static_cast<float>(3.0 * kb * s / length),
-         static_cast<float>(kb * s * s),
-         static_cast<float>(bonds_.torsion_stiffness[k] * s * s)};
+LatticeTangent::LatticeTangent(const Model& m, const FreeMask& free, double rotation_scale) : free_(free) {
+  const Bonds& bonds = m.bonds;
+  const Incidence& inc = m.incidence;
+  const std::size_t n = free.size();
+  for (std::uint8_t f : free) all_free_ = all_free_ && f == kAllFree;
+  start_.assign(n + 1, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    std::uint32_t intact = 0;
+    inc.for_each(r, [&](std::uint32_t k, bool) { intact += bonds.broken[k] ? 0 : 1; });
+    start_[r + 1] = start_[r] + intact;
   }
-  for (std::uint8_t broken : bonds_.broken) intact_ += broken ? 0 : 1;
+  const std::size_t entries = start_.back();
+  other_.resize(entries);
+  for (auto* a : {&nx_, &ny_, &nz_, &axial_, &shear_, &coupling_, &carry_, &torsion_}) a->resize(entries);
+  const double s = 1.0 / rotation_scale;
+  const auto rows = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (rows >= parallel_min_items())
+  for (std::ptrdiff_t rr = 0; rr < rows; ++rr) {
+    const auto r = static_cast<std::size_t>(rr);
+    std::size_t e = start_[r];
+    inc.for_each(r, [&](std::uint32_t k, bool is_i_end) {
+      if (bonds.broken[k]) return;
+      const Vec3 d = bond_chord(m.particles, bonds, k);
+      const double length = d.norm();
+      const Vec3 axis = (is_i_end ? 1.0 : -1.0) * d / length;  // from this particle to the other
+      const double kb = bonds.bending_stiffness[k];
+      other_[e] = is_i_end ? bonds.j[k] : bonds.i[k];
+      nx_[e] = static_cast<float>(axis.x());
+      ny_[e] = static_cast<float>(axis.y());
+      nz_[e] = static_cast<float>(axis.z());
+      axial_[e] = static_cast<float>(bonds.axial_stiffness[k]);
+      shear_[e] = static_cast<float>(6.0 * kb / (length * length));
+      coupling_[e] = static_cast<float>(3.0 * kb * s / length);
+      carry_[e] = static_cast<float>(kb * s * s);
+      torsion_[e] = static_cast<float>(bonds.torsion_stiffness[k] * s * s);
+      ++e;
+    });
+  }
 }
 
-// visit(other end, coefficients, n pointing from r to the other end) for r's intact bonds.
-template <class Visit>
-void LatticeTangent::for_each_intact(std::size_t r, Visit&& visit) const {
-  incidence_.for_each(r, [&](std::uint32_t k, bool is_i_end) {
-    if (bonds_.broken[k]) return;
-    const Coefficients& c = coefficients_[k];
-    const double sign = is_i_end ? 1.0 : -1.0;
-    visit(is_i_end ? bonds_.j[k] : bonds_.i[k], c, Vec3(sign * Vec3(c.n[0], c.n[1], c.n[2])));
-  });
+std::size_t LatticeTangent::bytes() const {
+  return start_.size() * sizeof(std::uint32_t) + other_.size() * (sizeof(std::uint32_t) + 8 * sizeof(float)) +
+         static_cast<std::size_t>(masked_.size()) * sizeof(double);
 }
 
-// One bond's part of row r of the tangent times x: with e = u_o - u_r, sigma = l theta_r +
-// l theta_o and n pointing from r to the other end o (sign = -1 at the bond's j end),
+LatticeTangent::Entry LatticeTangent::entry(std::size_t e) const {
+  return {Vec3(nx_[e], ny_[e], nz_[e]), axial_[e], shear_[e], coupling_[e], carry_[e], torsion_[e]};
+}
+
+// Row r of the tangent times x, summed over the row's entries (each bond is evaluated once per
+// end): with e = u_o - u_r, sigma = l theta_r + l theta_o and n pointing from r to o,
 //   F_r = -(k_n nn + shear P) e - coupling n x sigma
 //   M_r / l = -coupling n x e + carry (2 P + t nn) l theta_r + carry (P - t nn) l theta_o
-// (t = torsion / carry), i.e. the blocks K_rr and K_ro of solver/beam_tangent.hpp.
-template <bool restricted>
-COBEAM_INLINE void LatticeTangent::add_bond_row(std::uint32_t k, double sign, const Vector& x, const Vec3& ur,
-                                         const Vec3& tr, Vec3& f, Vec3& m) const {
-  const Coefficients& c = coefficients_[k];
-  const std::size_t o = sign > 0 ? bonds_.j[k] : bonds_.i[k];
-  Vec3 uo = load3(x, 6 * o), to = load3(x, 6 * o + 3);
-  if (restricted && free_[o] != kAllFree) mask_unknowns(free_[o], uo, to);
-  const Vec3 n = sign * Vec3(c.n[0], c.n[1], c.n[2]);
-  const double axial = c.axial, shear = c.shear, coupling = c.coupling, carry = c.carry, torsion = c.torsion;
-  const Vec3 e = uo - ur;
-  const double ne = n.dot(e), nr = n.dot(tr), no = n.dot(to);
-  f -= ((axial - shear) * ne) * n + shear * e + coupling * n.cross(tr + to);
-  m += carry * (2.0 * tr + to) - coupling * n.cross(e) + ((torsion - 2.0 * carry) * nr - (carry + torsion) * no) * n;
-}
-
-// Row r of the tangent times x, from the row's bonds alone (each bond is evaluated once per end).
-template <bool restricted>
-COBEAM_INLINE Vec6 LatticeTangent::row_product(std::size_t r, const Vector& x) const {
-  const std::uint8_t row_mask = restricted ? free_[r] : kAllFree;
-  Vec3 ur = load3(x, 6 * r), tr = load3(x, 6 * r + 3);
-  if (row_mask != kAllFree) mask_unknowns(row_mask, ur, tr);
-  Vec3 f = Vec3::Zero(), m = Vec3::Zero();
-  const Incidence& inc = incidence_;
-  for (std::uint32_t e = inc.j_offsets[r]; e < inc.j_offsets[r + 1]; ++e)
-    if (!bonds_.broken[inc.j_bond[e]]) add_bond_row<restricted>(inc.j_bond[e], -1.0, x, ur, tr, f, m);
-  for (std::uint32_t k = inc.i_begin[r]; k < inc.i_begin[r + 1]; ++k)
-    if (!bonds_.broken[k]) add_bond_row<restricted>(k, 1.0, x, ur, tr, f, m);
-  Vec6 y;
-  y << f, m;
-  if (row_mask != kAllFree)
-    for (int d = 0; d < 6; ++d)
-      if (!((row_mask >> d) & 1u)) y[d] = x[static_cast<Eigen::Index>(6 * r) + d];
-  return y;
-}
-
-template <bool restricted>
-COBEAM_INLINE void LatticeTangent::product_rows(std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& x,
-                                                   const Vector* b, Vector& y) const {
+// (t = torsion / carry), i.e. the blocks K_rr and K_ro of solver/beam_tangent.hpp. The entry
+// loop is a SIMD reduction over the row's bonds (the other ends' unknowns gathered).
+COBEAM_INLINE void LatticeTangent::product_rows(std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& input,
+                                  const Vector* identity_rows, const Vector* b, Vector& y) const {
+  const double* x = input.data();
   for (std::ptrdiff_t r = lo; r < hi; ++r) {
-    const Vec6 row = row_product<restricted>(static_cast<std::size_t>(r), x);
+    const double u0 = x[6 * r], u1 = x[6 * r + 1], u2 = x[6 * r + 2];
+    const double t0 = x[6 * r + 3], t1 = x[6 * r + 4], t2 = x[6 * r + 5];
+    double f0 = 0, f1 = 0, f2 = 0, m0 = 0, m1 = 0, m2 = 0;
+    const std::uint32_t first = start_[static_cast<std::size_t>(r)], last = start_[static_cast<std::size_t>(r) + 1];
+#pragma omp simd reduction(+ : f0, f1, f2, m0, m1, m2)
+    for (std::uint32_t e = first; e < last; ++e) {
+      const double* xo = x + 6 * std::size_t{other_[e]};
+      const double n0 = nx_[e], n1 = ny_[e], n2 = nz_[e];
+      const double axial = axial_[e], shear = shear_[e], coupling = coupling_[e], carry = carry_[e],
+                   torsion = torsion_[e];
+      const double e0 = xo[0] - u0, e1 = xo[1] - u1, e2 = xo[2] - u2;
+      const double o0 = xo[3], o1 = xo[4], o2 = xo[5];
+      const double s0 = t0 + o0, s1 = t1 + o1, s2 = t2 + o2;
+      const double ne = n0 * e0 + n1 * e1 + n2 * e2;
+      const double nr = n0 * t0 + n1 * t1 + n2 * t2, no = n0 * o0 + n1 * o1 + n2 * o2;
+      const double a = (axial - shear) * ne;
+      f0 -= a * n0 + shear * e0 + coupling * (n1 * s2 - n2 * s1);
+      f1 -= a * n1 + shear * e1 + coupling * (n2 * s0 - n0 * s2);
+      f2 -= a * n2 + shear * e2 + coupling * (n0 * s1 - n1 * s0);
+      const double c = (torsion - 2.0 * carry) * nr - (carry + torsion) * no;
+      m0 += carry * (2.0 * t0 + o0) - coupling * (n1 * e2 - n2 * e1) + c * n0;
+      m1 += carry * (2.0 * t1 + o1) - coupling * (n2 * e0 - n0 * e2) + c * n1;
+      m2 += carry * (2.0 * t2 + o2) - coupling * (n0 * e1 - n1 * e0) + c * n2;
+    }
+    Vec6 row;
+    row << f0, f1, f2, m0, m1, m2;
+    if (identity_rows) {
+      const std::uint8_t mask = free_[static_cast<std::size_t>(r)];
+      if (mask != kAllFree)
+        for (int d = 0; d < 6; ++d)
+          if (!((mask >> d) & 1u)) row[d] = (*identity_rows)[6 * r + d];
+    }
     if (b)
       y.segment<6>(6 * r) = b->segment<6>(6 * r) - row;
     else
@@ -127,28 +128,37 @@ COBEAM_INLINE void LatticeTangent::product_rows(std::ptrdiff_t lo, std::ptrdiff_
 }
 
 namespace {
-COBEAM_CPU_VERSIONS(restricted_rows,
-                    (const LatticeTangent& a, std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& x, const Vector* b,
-                     Vector& y),
-                    a.product_rows<true>(lo, hi, x, b, y))
+COBEAM_CPU_VERSIONS(tangent_rows,
+                    (const LatticeTangent& a, std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& input,
+                     const Vector* identity_rows, const Vector* b, Vector& y),
+                    a.product_rows(lo, hi, input, identity_rows, b, y))
 }  // namespace
 
+const Vector& LatticeTangent::masked(const Vector& x) const {
+  if (all_free_) return x;
+  masked_ = x;
+  zero_fixed(free_, masked_);
+  return masked_;
+}
+
 void LatticeTangent::multiply(const Vector& x, Vector& y) const {
+  const Vector& input = masked(x);
   y.resize(static_cast<Eigen::Index>(6 * rows()));
   for_each_chunk(static_cast<std::ptrdiff_t>(rows()),
-                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { restricted_rows(*this, lo, hi, x, nullptr, y); });
+                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { tangent_rows(*this, lo, hi, input, &x, nullptr, y); });
 }
 
 void LatticeTangent::multiply_unrestricted(const Vector& x, Vector& y) const {
   y.resize(static_cast<Eigen::Index>(6 * rows()));
   for_each_chunk(static_cast<std::ptrdiff_t>(rows()),
-                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { product_rows<false>(lo, hi, x, nullptr, y); });
+                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { tangent_rows(*this, lo, hi, x, nullptr, nullptr, y); });
 }
 
 void LatticeTangent::residual(const Vector& x, const Vector& b, Vector& out) const {
+  const Vector& input = masked(x);
   out.resize(static_cast<Eigen::Index>(6 * rows()));
   for_each_chunk(static_cast<std::ptrdiff_t>(rows()),
-                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { restricted_rows(*this, lo, hi, x, &b, out); });
+                 [&](std::ptrdiff_t lo, std::ptrdiff_t hi) { tangent_rows(*this, lo, hi, input, &x, &b, out); });
 }
 
 namespace {
@@ -157,15 +167,15 @@ struct BondBlocks {
   Mat6 own, other;  // K_rr's share of this bond, K_ro
 };
 
-BondBlocks bond_blocks(const LatticeTangent::Coefficients& c, const Vec3& n) {
-  const Mat3 nn = n * n.transpose();
+template <class Entry>
+BondBlocks bond_blocks(const Entry& c) {
+  const Mat3 nn = c.n * c.n.transpose();
   const Mat3 p = Mat3::Identity() - nn;
-  const double axial = c.axial, shear = c.shear, carry = c.carry, torsion = c.torsion;
-  const Mat3 translation = axial * nn + shear * p;
-  const Mat3 coupling = double{c.coupling} * cross_matrix(n);
+  const Mat3 translation = c.axial * nn + c.shear * p;
+  const Mat3 coupling = c.coupling * cross_matrix(c.n);
   BondBlocks b;
-  b.own << translation, -coupling, coupling, 2.0 * carry * p + torsion * nn;
-  b.other << -translation, -coupling, -coupling, carry * p - torsion * nn;
+  b.own << translation, -coupling, coupling, 2.0 * c.carry * p + c.torsion * nn;
+  b.other << -translation, -coupling, -coupling, c.carry * p - c.torsion * nn;
   return b;
 }
 
@@ -181,18 +191,18 @@ void finish_diagonal(std::uint8_t mask, Mat6& d) {
 void LatticeTangent::row_blocks(std::size_t r, RowBlocks& out) const {
   out.clear();
   out.emplace_back(static_cast<std::uint32_t>(r), Mat6::Zero());
-  for_each_intact(r, [&](std::uint32_t o, const Coefficients& c, const Vec3& n) {
-    const BondBlocks b = bond_blocks(c, n);
+  for (std::uint32_t e = start_[r]; e < start_[r + 1]; ++e) {
+    const BondBlocks b = bond_blocks(entry(e));
     out.front().second += b.own;
-    out.emplace_back(o, b.other);
-    mask_block(free_[r], free_[o], out.back().second);
-  });
+    out.emplace_back(other_[e], b.other);
+    mask_block(free_[r], free_[other_[e]], out.back().second);
+  }
   finish_diagonal(free_[r], out.front().second);
 }
 
 Mat6 LatticeTangent::diagonal_block(std::size_t r) const {
   Mat6 d = Mat6::Zero();
-  for_each_intact(r, [&](std::uint32_t, const Coefficients& c, const Vec3& n) { d += bond_blocks(c, n).own; });
+  for (std::uint32_t e = start_[r]; e < start_[r + 1]; ++e) d += bond_blocks(entry(e)).own;
   finish_diagonal(free_[r], d);
   return d;
 }

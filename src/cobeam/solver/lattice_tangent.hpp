@@ -1,9 +1,10 @@
 #pragma once
 // The linearised stiffness of the bonded lattice (the bond tangents of solver/beam_tangent.hpp
-// summed over the intact bonds), applied bond by bond instead of assembled. Per bond it keeps the
-// chord direction at the linearisation state and five coefficients (64 B against the 576 B of
-// the two off-diagonal blocks an assembled matrix stores, and no diagonal blocks), and it is
-// already restricted to the free unknowns: rows and columns of the others act as the identity.
+// summed over the intact bonds), applied bond by bond instead of assembled. Each particle keeps
+// one entry per intact bond: the other end, the chord direction pointing to it at the
+// linearisation state, and five coefficients (36 B; an assembled matrix holds a 288 B block per
+// bond end and a diagonal block per particle). It is already restricted to the free unknowns:
+// rows and columns of the others act as the identity.
 // Unknowns per particle: translation u, then rotation times the length scale l; loads F, M / l.
 #include <cstdint>
 #include <vector>
@@ -24,8 +25,8 @@ void zero_fixed(const FreeMask& free, Vector& v);
 
 class LatticeTangent final : public BlockOperator {
  public:
-  /// The tangent at the model's current positions. `model` and `free` must outlive it; the
-  /// particles may move afterwards (the tangent stays that of this state).
+  /// The tangent at the model's current positions. `free` must outlive it; the particles may move
+  /// afterwards (the tangent stays that of this state).
   LatticeTangent(const Model& model, const FreeMask& free, double rotation_scale);
 
   std::size_t rows() const override { return free_.size(); }
@@ -35,39 +36,33 @@ class LatticeTangent final : public BlockOperator {
   void residual(const Vector& x, const Vector& b, Vector& r) const override;
   void row_blocks(std::size_t r, RowBlocks& out) const override;
   Mat6 diagonal_block(std::size_t r) const override;
-  std::size_t blocks() const override { return rows() + 2 * intact_; }
-  std::size_t bytes() const override { return coefficients_.size() * sizeof(Coefficients); }
+  std::size_t blocks() const override { return rows() + other_.size(); }
+  std::size_t bytes() const override;
 
-  /// y = A x (b null) or b - A x over the rows [lo, hi): the loop that the CPU-specific builds of
-  /// multiply and residual share (lattice_tangent.cpp).
-  template <bool restricted>
-  void product_rows(std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& x, const Vector* b, Vector& y) const;
-
-  /// Per bond, with s = 1 / l, k_b = 2EI/L0 and L the chord length (solver/beam_tangent.hpp):
-  /// axial = k_n, shear = 6 k_b / L^2, coupling = 3 k_b s / L, carry = k_b s^2, torsion = S_n s^2.
-  /// Single precision: the tangent only steers the Newton steps (it already leaves out the
-  /// geometric stiffness, a relative 1e-4), and every step is judged by the true residual, so its
-  /// 6e-8 rounding changes the answer by round-off while halving the operator's memory traffic.
-  struct Coefficients {
-    float n[3];
-    float axial, shear, coupling, carry, torsion;
-  };
+  /// Over the rows [lo, hi): y = K input (b null) or b - K input, where `input` has the fixed
+  /// unknowns zeroed; with `identity_rows` given, the fixed unknowns' rows are the identity on
+  /// it. The loop that the CPU-specific builds of multiply and residual share.
+  void product_rows(std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& input, const Vector* identity_rows,
+                    const Vector* b, Vector& y) const;
 
  private:
-  template <bool restricted>
-  Vec6 row_product(std::size_t r, const Vector& x) const;
+  /// Per entry, with s = 1 / l, k_b = 2EI/L0 and L the chord length: axial = k_n, shear =
+  /// 6 k_b / L^2, coupling = 3 k_b s / L, carry = k_b s^2, torsion = S_n s^2 (single precision: the
+  /// tangent only steers the Newton steps, which already leave out the geometric stiffness, a
+  /// relative 1e-4, and every step is judged by the true residual).
+  struct Entry {
+    Vec3 n;
+    double axial, shear, coupling, carry, torsion;
+  };
+  Entry entry(std::size_t e) const;
+  const Vector& masked(const Vector& x) const;
 
-  template <class Visit>
-  void for_each_intact(std::size_t r, Visit&& visit) const;
-  template <bool restricted>
-  void add_bond_row(std::uint32_t bond, double sign, const Vector& x, const Vec3& ur, const Vec3& tr, Vec3& f,
-                    Vec3& m) const;
-
-  const Bonds& bonds_;
-  const Incidence& incidence_;
   const FreeMask& free_;
-  std::vector<Coefficients> coefficients_;  // per bond (zero for a broken one, which is skipped)
-  std::size_t intact_ = 0;
+  bool all_free_ = true;
+  std::vector<std::uint32_t> start_;  // rows + 1: a particle's entries, its j-end bonds then its i-end ones
+  std::vector<std::uint32_t> other_;
+  std::vector<float> nx_, ny_, nz_, axial_, shear_, coupling_, carry_, torsion_;
+  mutable Vector masked_;  // the input with the fixed unknowns zeroed (scratch of multiply and residual)
 };
 
 }  // namespace cobeam

@@ -218,11 +218,10 @@ SmoothedAggregation::SmoothedAggregation(const BlockOperator& fine, const std::v
     near_null = std::move(t.near_null);  // the finer level's are no longer needed
     level.prolongation = smooth_prolongator(a, level.inverse_diagonal, level.lambda_max, t.p);
     t.p = BlockSparseMatrix{};
-    level.restriction = transpose_pattern(level.prolongation);
-    BlockSparseMatrix galerkin = galerkin_product(level.prolongation, level.restriction, a);
+    BlockSparseMatrix galerkin = galerkin_product(level.prolongation, transpose_pattern(level.prolongation), a);
     fill_unused_diagonal(galerkin);
     auto coarse = std::make_unique<StoredBlocks>(std::move(galerkin));
-    stats_.bytes += level.prolongation.bytes() + level.restriction.bytes();
+    stats_.bytes += level.prolongation.bytes();
     Level next;
     next.a = coarse.get();
     next.owned = std::move(coarse);
@@ -311,7 +310,7 @@ void SmoothedAggregation::cycle(std::size_t l, const Vector& b, Vector& x) const
   }
   smooth(level, b, x, true);
   level.a->residual(x, b, level.r);
-  multiply_transposed(level.prolongation, level.restriction, level.r, level.coarse_b);
+  multiply_transposed(level.prolongation, level.r, level.coarse_b, level.partials);
   cycle(l + 1, level.coarse_b, level.coarse_x);
   multiply(level.prolongation, level.coarse_x, level.z);
   axpy(1.0, level.z, x);

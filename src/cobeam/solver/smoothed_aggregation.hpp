@@ -55,8 +55,8 @@ class SmoothedAggregation {
     std::vector<Mat6> inverse_diagonal;
     double lambda_max = 0;
     SinglePrecisionBlocks prolongation;  // to this level from the next coarser one
-    TransposedPattern restriction;   // prolongation^T
-    mutable Vector x, b, r, d, z, coarse_b, coarse_x;
+    mutable Vector r, d, z, coarse_b, coarse_x;
+    mutable std::vector<Vector> partials;  // of the restriction prolongation^T r
   };
   void smooth(const Level& level, const Vector& b, Vector& x, bool zero_start) const;
   void cycle(std::size_t l, const Vector& b, Vector& x) const;
