@@ -173,7 +173,7 @@ SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparse
 // the thread, and A P is never held whole (it has about twice the blocks of P).
 BlockSparseMatrix galerkin_product(const SinglePrecisionBlocks& p, const TransposedPattern& pt, const BlockOperator& a) {
   COBEAM_VERIFY(a.rows() == p.rows && pt.rows == p.cols, "shapes " << a.rows() << ", " << p.rows << ", " << pt.rows);
-  constexpr std::size_t group = 16;
+  constexpr std::size_t group = 64;
   const std::size_t coarse = p.cols;
   RowsByRow out(coarse);
   const auto groups = static_cast<std::ptrdiff_t>((coarse + group - 1) / group);
