@@ -2,7 +2,7 @@
 # Lubachevsky-Stillinger benchmark: wall time, events/s and peak memory to a packing fraction, for
 # radii uniform +-20 % in the 0.1 m walled cube of examples/01_silica_cte. One `cobeam pack` per
 # (N, fraction); a table at the end. The packings are written as binary .cbp files.
-# Usage: bench/ls_packing.sh [N ...]   (default 10000 100000; 700000 takes ~11 min, 2000000 longer)
+# Usage: bench/ls_packing.sh [N ...]   (default 10000 100000; 700000 takes ~8 min, 2000000 longer)
 #        FRACTIONS="0.60 0.63" bench/ls_packing.sh 10000
 set -euo pipefail
 cd "$(dirname "$0")/.."
