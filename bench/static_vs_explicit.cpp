@@ -87,7 +87,7 @@ struct Run {
   long long steps = 0;
   int newton = 0, linear = 0, levels = 0;
   double matrix_mib = 0, preconditioner_mib = 0;  // the static solver's own figures
-  std::string multigrid;                           // nodes / blocks per level
+  std::string multigrid;                          // nodes / blocks per level
   bool converged = false;
 };
 

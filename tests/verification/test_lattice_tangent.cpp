@@ -98,8 +98,10 @@ TEST(LatticeTangent, RowBlocksAreTheOperatorItApplies) {
   for (std::size_t r = 0; r < a.rows(); ++r) {
     a.row_blocks(r, row);
     for (const auto& [c, blk] : row) rows.block<6, 6>(6 * static_cast<Eigen::Index>(r), 6 * Eigen::Index{c}) += blk;
-    EXPECT_LT((a.diagonal_block(r) - rows.block<6, 6>(6 * static_cast<Eigen::Index>(r), 6 * static_cast<Eigen::Index>(r))).norm(),
-              1e-12 * rows.norm());
+    EXPECT_LT(
+        (a.diagonal_block(r) - rows.block<6, 6>(6 * static_cast<Eigen::Index>(r), 6 * static_cast<Eigen::Index>(r)))
+            .norm(),
+        1e-12 * rows.norm());
   }
   const Vector x = random_vector(n, 9);
   Vector y;

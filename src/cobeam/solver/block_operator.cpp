@@ -15,7 +15,8 @@ std::vector<Mat6> inverse_diagonal_blocks(const BlockOperator& a) {
   const auto n = static_cast<std::ptrdiff_t>(a.rows());
   std::vector<Mat6> inv(a.rows());
 #pragma omp parallel for schedule(static) if (n >= parallel_min_items())
-  for (std::ptrdiff_t r = 0; r < n; ++r) inv[static_cast<std::size_t>(r)] = a.diagonal_block(static_cast<std::size_t>(r));
+  for (std::ptrdiff_t r = 0; r < n; ++r)
+    inv[static_cast<std::size_t>(r)] = a.diagonal_block(static_cast<std::size_t>(r));
   double largest = 0;
   for (const Mat6& d : inv) largest = std::max(largest, d.diagonal().maxCoeff());
   const double zero = 1e-12 * largest;
@@ -151,8 +152,10 @@ SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparse
           c.row_start[rr + 1] = acc.columns().size();
         } else {
           finish(rr, acc.columns(), acc.blocks());
-          std::copy(acc.columns().begin(), acc.columns().end(), c.column.begin() + static_cast<std::ptrdiff_t>(c.row_start[rr]));
-          for (std::size_t e = 0; e < acc.blocks().size(); ++e) c.block[c.row_start[rr] + e] = acc.blocks()[e].cast<float>();
+          std::copy(acc.columns().begin(), acc.columns().end(),
+                    c.column.begin() + static_cast<std::ptrdiff_t>(c.row_start[rr]));
+          for (std::size_t e = 0; e < acc.blocks().size(); ++e)
+            c.block[c.row_start[rr] + e] = acc.blocks()[e].cast<float>();
         }
         acc.clear();
       }
@@ -171,13 +174,14 @@ SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparse
 // numbered in node order, so spatially close); a group forms the rows of A P its columns need
 // once, then its own rows. Each coarse row is summed in the same order whatever the grouping or
 // the thread, and A P is never held whole (it has about twice the blocks of P).
-BlockSparseMatrix galerkin_product(const SinglePrecisionBlocks& p, const TransposedPattern& pt, const BlockOperator& a) {
+BlockSparseMatrix galerkin_product(const SinglePrecisionBlocks& p, const TransposedPattern& pt,
+                                   const BlockOperator& a) {
   COBEAM_VERIFY(a.rows() == p.rows && pt.rows == p.cols, "shapes " << a.rows() << ", " << p.rows << ", " << pt.rows);
   constexpr std::size_t group = 64;
   const std::size_t coarse = p.cols;
   RowsByRow out(coarse);
   const auto groups = static_cast<std::ptrdiff_t>((coarse + group - 1) / group);
-#pragma omp parallel if (static_cast<std::ptrdiff_t>(p.rows) >= parallel_min_items())
+#pragma omp parallel if (static_cast <std::ptrdiff_t>(p.rows) >= parallel_min_items())
   {
     RowBlocks buffer;
     RowAccumulator acc(coarse), row(coarse);

@@ -60,7 +60,8 @@ class StoredBlocks final : public BlockOperator {
 std::vector<Mat6> inverse_diagonal_blocks(const BlockOperator& a);
 
 /// Changes row r of a product (its columns, its blocks) before it is stored.
-using RowFinish = std::function<void(std::size_t r, const std::vector<std::uint32_t>& columns, std::vector<Mat6>& blocks)>;
+using RowFinish =
+    std::function<void(std::size_t r, const std::vector<std::uint32_t>& columns, std::vector<Mat6>& blocks)>;
 
 /// C = A B (columns of a row in the order they are first met), each row passed through `finish`
 /// in double precision and then stored rounded to single precision.

@@ -75,7 +75,6 @@ void multiply_any(const BlockSparse<Block>& a, const Vector& x, Vector& y) {
 void multiply(const BlockSparseMatrix& a, const Vector& x, Vector& y) { multiply_any(a, x, y); }
 void multiply(const SinglePrecisionBlocks& a, const Vector& x, Vector& y) { multiply_any(a, x, y); }
 
-
 void residual(const BlockSparseMatrix& a, const Vector& x, const Vector& b, Vector& out) {
   out.resize(static_cast<Eigen::Index>(6 * a.rows));
   for_each_chunk(static_cast<std::ptrdiff_t>(a.rows),

@@ -22,7 +22,8 @@ struct BlockSparse {
 
   std::size_t blocks() const { return block.size(); }
   std::size_t bytes() const {
-    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) + block.size() * sizeof(Block);
+    return row_start.size() * sizeof(std::size_t) + column.size() * sizeof(std::uint32_t) +
+           block.size() * sizeof(Block);
   }
 };
 using BlockSparseMatrix = BlockSparse<Mat6>;

@@ -5,16 +5,10 @@
 // The versions' bits may differ from each other (FMA contraction), never between thread counts:
 // every thread runs the same version. `call` should be an always-inline function.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define COBEAM_CPU_VERSIONS(name, params, call)         \
-  [[gnu::target("arch=x86-64-v4")]] void name params { \
-    call;                                               \
-  }                                                     \
-  [[gnu::target("arch=x86-64-v3")]] void name params { \
-    call;                                               \
-  }                                                     \
-  [[gnu::target("default")]] void name params {        \
-    call;                                               \
-  }
+#define COBEAM_CPU_VERSIONS(name, params, call)                \
+  [[gnu::target("arch=x86-64-v4")]] void name params { call; } \
+  [[gnu::target("arch=x86-64-v3")]] void name params { call; } \
+  [[gnu::target("default")]] void name params { call; }
 #else
 #define COBEAM_CPU_VERSIONS(name, params, call) \
   void name params { call; }

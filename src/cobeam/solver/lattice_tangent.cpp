@@ -85,7 +85,7 @@ LatticeTangent::Entry LatticeTangent::entry(std::size_t e) const {
 // (t = torsion / carry), i.e. the blocks K_rr and K_ro of solver/beam_tangent.hpp. The entry
 // loop is a SIMD reduction over the row's bonds (the other ends' unknowns gathered).
 COBEAM_INLINE void LatticeTangent::product_rows(std::ptrdiff_t lo, std::ptrdiff_t hi, const Vector& input,
-                                  const Vector* identity_rows, const Vector* b, Vector& y) const {
+                                                const Vector* identity_rows, const Vector* b, Vector& y) const {
   const double* x = input.data();
   for (std::ptrdiff_t r = lo; r < hi; ++r) {
     const double u0 = x[6 * r], u1 = x[6 * r + 1], u2 = x[6 * r + 2];

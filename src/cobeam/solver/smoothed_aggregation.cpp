@@ -169,16 +169,16 @@ Tentative tentative_prolongator(const std::vector<Vec3>& x, const std::vector<Ma
 SinglePrecisionBlocks smooth_prolongator(const BlockOperator& a, const std::vector<Mat6>& inverse_diagonal,
                                          double lambda_max, const BlockSparseMatrix& tentative) {
   const double omega = 4.0 / (3.0 * lambda_max);
-  return multiply_rounded(a, tentative, [&](std::size_t r, const std::vector<std::uint32_t>& columns,
-                                            std::vector<Mat6>& blocks) {
-    const bool has_tentative = tentative.row_start[r + 1] > tentative.row_start[r];
-    for (std::size_t e = 0; e < blocks.size(); ++e) {
-      Mat6 blk = -omega * inverse_diagonal[r] * blocks[e];
-      if (has_tentative && tentative.column[tentative.row_start[r]] == columns[e])
-        blk += tentative.block[tentative.row_start[r]];
-      blocks[e] = blk;
-    }
-  });
+  return multiply_rounded(a, tentative,
+                          [&](std::size_t r, const std::vector<std::uint32_t>& columns, std::vector<Mat6>& blocks) {
+                            const bool has_tentative = tentative.row_start[r + 1] > tentative.row_start[r];
+                            for (std::size_t e = 0; e < blocks.size(); ++e) {
+                              Mat6 blk = -omega * inverse_diagonal[r] * blocks[e];
+                              if (has_tentative && tentative.column[tentative.row_start[r]] == columns[e])
+                                blk += tentative.block[tentative.row_start[r]];
+                              blocks[e] = blk;
+                            }
+                          });
 }
 
 // Unknowns of a coarse node that no aggregate direction uses have zero rows and columns in P^T A P;

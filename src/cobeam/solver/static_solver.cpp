@@ -314,7 +314,7 @@ StaticResult solve_static(Model& model, const Constraints& constraints, double t
     return result;
   }
 
-  // The stiffness of the entry state, the linearisation point of the lift (assembled at the
+  // The stiffness of the entry state, the linearisation point of the lift (formed at the
   // enforced state instead, the boundary bonds' tangents would be off by u / L, ~1e-2 in a large
   // tensile sample, and each Newton step would gain that little).
   std::vector<Vec3> enforced_position;

@@ -2,9 +2,10 @@
 // The quasi-static solver: the thermo-elastic equilibrium of the bonded lattice under the face
 // constraints, found directly instead of by damped explicit dynamics (docs/theory/static_solver.md).
 // Newton iterations on the true residual of the beam law (physics/bond_kernel), each solving the
-// linearised stiffness (solver/lattice_stiffness) by conjugate gradients preconditioned with
-// smoothed-aggregation multigrid (solver/smoothed_aggregation). Free rigid motions are projected
-// out and fixed by a gauge (solver/rigid_modes). Results are bit-identical for any thread count.
+// linearised stiffness (solver/lattice_tangent, applied bond by bond) by conjugate gradients
+// preconditioned with smoothed-aggregation multigrid (solver/smoothed_aggregation). Free rigid
+// motions are projected out and fixed by a gauge (solver/rigid_modes). Results are bit-identical
+// for any thread count.
 #include <cstdint>
 #include <vector>
 
