@@ -57,6 +57,12 @@ class RowAccumulator {
       blocks_[slot_[column]] += block;
     }
   }
+  /// Records the column alone (a pattern: blocks() stays empty until clear()).
+  void mark(std::uint32_t column) {
+    if (slot_[column] != kUnseen) return;
+    slot_[column] = static_cast<std::uint32_t>(columns_.size());
+    columns_.push_back(column);
+  }
   const std::vector<std::uint32_t>& columns() const { return columns_; }
   const std::vector<Mat6>& blocks() const { return blocks_; }
   std::vector<Mat6>& blocks() { return blocks_; }
@@ -131,7 +137,8 @@ struct RowsByRow {
 
 }  // namespace
 
-// Two passes over the rows (count, then fill in place), so that the product is held once.
+// Two passes over the rows, so that the product is held once: the first counts each row's
+// columns from the two patterns alone, the second forms the blocks into place.
 SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparseMatrix& b, const RowFinish& finish) {
   COBEAM_VERIFY(a.rows() == b.rows, a.rows() << " vs " << b.rows);
   SinglePrecisionBlocks c;
@@ -147,10 +154,13 @@ SinglePrecisionBlocks multiply_rounded(const BlockOperator& a, const BlockSparse
 #pragma omp for schedule(static)
       for (std::ptrdiff_t r = 0; r < n; ++r) {
         const auto rr = static_cast<std::size_t>(r);
-        product_row(a, b, rr, buffer, acc);
         if (pass == 0) {
+          a.row_blocks(rr, buffer);
+          for (const auto& entry : buffer)
+            for (std::size_t f = b.row_start[entry.first]; f < b.row_start[entry.first + 1]; ++f) acc.mark(b.column[f]);
           c.row_start[rr + 1] = acc.columns().size();
         } else {
+          product_row(a, b, rr, buffer, acc);
           finish(rr, acc.columns(), acc.blocks());
           std::copy(acc.columns().begin(), acc.columns().end(),
                     c.column.begin() + static_cast<std::ptrdiff_t>(c.row_start[rr]));

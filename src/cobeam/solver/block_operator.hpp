@@ -49,7 +49,6 @@ class StoredBlocks final : public BlockOperator {
   }
   std::size_t blocks() const override { return a_.blocks(); }
   std::size_t bytes() const override { return a_.bytes(); }
-  const BlockSparseMatrix& matrix() const { return a_; }
 
  private:
   BlockSparseMatrix a_;

@@ -58,10 +58,6 @@ COBEAM_CPU_VERSIONS(diagonal_chunk,
                     (const std::vector<Mat6>& d, const Vector& x, Vector& z, std::ptrdiff_t lo, std::ptrdiff_t hi),
                     diagonal_rows(d, x, z, lo, hi))
 
-}  // namespace
-
-namespace {
-
 template <class Block>
 void multiply_any(const BlockSparse<Block>& a, const Vector& x, Vector& y) {
   COBEAM_VERIFY(x.size() == static_cast<Eigen::Index>(6 * a.cols), "x size " << x.size());

@@ -37,7 +37,7 @@ class LatticeTangent final : public BlockOperator {
   void row_blocks(std::size_t r, RowBlocks& out) const override;
   Mat6 diagonal_block(std::size_t r) const override;
   std::size_t blocks() const override { return rows() + other_.size(); }
-  std::size_t bytes() const override;
+  std::size_t bytes() const override;  // the entries, and the scratch copy of an input once made
 
   /// Over the rows [lo, hi): y = K input (b null) or b - K input, where `input` has the fixed
   /// unknowns zeroed; with `identity_rows` given, the fixed unknowns' rows are the identity on
